@@ -1,0 +1,88 @@
+#include <catch2/catch.hpp>
+
+#include "atlas/yaml_strict.hpp"
+
+using np::yaml::MapReader;
+using np::yaml::Range;
+
+namespace {
+struct Loaded {
+  np::Diagnostics diag;
+  std::optional<np::yaml::Document> doc;
+  explicit Loaded(const std::string& text) { doc = np::yaml::load_string(text, "t.yaml", diag); }
+};
+}  // namespace
+
+TEST_CASE("numbers, defaults and nested maps read with their key paths", "[yaml]") {
+  Loaded l("pan:\n  radius_m: 0.1625\n  floor: {friction: 0.4}\n");
+  REQUIRE(l.doc);
+  MapReader root(l.doc->root, "t.yaml", "", l.diag);
+  MapReader pan = root.map("pan");
+  CHECK(pan.number("radius_m", 1.0, Range::positive()) == Approx(0.1625));
+  CHECK(pan.number("wall_height_m", 0.064, Range::positive()) == Approx(0.064));
+  MapReader floor = pan.map("floor");
+  CHECK(floor.number("friction", 0.0, Range::unit()) == Approx(0.4));
+  floor.finish();
+  pan.finish();
+  root.finish();
+  CHECK(l.diag.empty());
+}
+
+TEST_CASE("an unknown key is reported at its line and column with a suggestion", "[yaml]") {
+  Loaded l("noodles:\n  count: 50\n  mass_gk: 0.001\n");
+  REQUIRE(l.doc);
+  MapReader root(l.doc->root, "t.yaml", "", l.diag);
+  MapReader n = root.map("noodles");
+  n.integer("count", 1, 1, 1000000);
+  n.number("mass_kg", 0.001, Range::positive());
+  n.finish();
+  root.finish();
+  REQUIRE(l.diag.size() == 1);
+  const np::Diagnostic& d = l.diag.items()[0];
+  CHECK(d.line == 3);
+  CHECK(d.column == 3);
+  CHECK(d.key == "noodles.mass_gk");
+  CHECK(d.fix == "did you mean 'mass_kg'?");
+}
+
+TEST_CASE("wrong types and out-of-range values are reported at the value", "[yaml]") {
+  Loaded l("a: -2\nb: hello\nc: 1.5\nd: [1, 2]\ne: stir\n");
+  REQUIRE(l.doc);
+  MapReader root(l.doc->root, "t.yaml", "", l.diag);
+  CHECK(root.number("a", 7.0, Range::positive()) == 7.0);
+  CHECK(root.number("b", 1.0) == 1.0);
+  CHECK(root.integer("c", 3) == 3);
+  CHECK(root.numbers("d", {}, 3).empty());
+  CHECK(root.choice("e", "circle", {"circle", "figure8"}) == "circle");
+  root.finish();
+  REQUIRE(l.diag.size() == 5);
+  CHECK(l.diag.items()[0].line == 1);
+  CHECK(l.diag.items()[0].column == 4);
+  CHECK(l.diag.items()[0].fix == "use a value > 0");
+  CHECK(l.diag.items()[4].fix == "use one of: circle, figure8");
+}
+
+TEST_CASE("a YAML syntax error names its line", "[yaml]") {
+  Loaded l("scene:\n  name: [unclosed\n");
+  CHECK_FALSE(l.doc);
+  REQUIRE(l.diag.size() == 1);
+  CHECK(l.diag.items()[0].line >= 2);
+  CHECK(l.diag.items()[0].message.find("YAML syntax error") == 0);
+}
+
+TEST_CASE("a missing required key is reported", "[yaml]") {
+  Loaded l("x: 1\n");
+  REQUIRE(l.doc);
+  MapReader root(l.doc->root, "t.yaml", "", l.diag);
+  root.number("x", 0.0);
+  root.required_number("dt_s", Range::positive());
+  REQUIRE(l.diag.size() == 1);
+  CHECK(l.diag.items()[0].key == "dt_s");
+  CHECK(l.diag.items()[0].message == "required key is missing");
+}
+
+TEST_CASE("edit distance", "[yaml]") {
+  CHECK(np::yaml::edit_distance("mass_kg", "mass_gk") == 2);
+  CHECK(np::yaml::edit_distance("", "abc") == 3);
+  CHECK(np::yaml::edit_distance("same", "same") == 0);
+}

@@ -1,0 +1,16 @@
+# Shared test fixtures: temporary directories, tolerance helpers, running the CLIs.
+add_library(np_test_support STATIC temp_dir.cpp run_command.cpp)
+target_include_directories(np_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(np_test_support PUBLIC Catch2::Catch2 PRIVATE np_warnings)
+# Where test executables find the built CLIs and the source tree's data/ and configs/.
+target_compile_definitions(np_test_support PUBLIC
+  NP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  NP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# np_add_test(NAME SOURCES... LIBS ...): one Catch2 executable, each TEST_CASE registered with CTest.
+function(np_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain np_test_support np_warnings ${ARG_LIBS})
+  catch_discover_tests(${name} PROPERTIES TIMEOUT 300)
+endfunction()

@@ -1,0 +1,24 @@
+#pragma once
+/// \file run_command.hpp
+/// Runs a built CLI as a child process and captures its exit code and output, for end-to-end
+/// tests of the CLI contract (exit codes, one-line errors).
+
+#include <string>
+#include <vector>
+
+namespace np::test {
+
+/// What a finished child process left behind.
+struct CommandResult {
+  int exit_code = -1;   ///< the exit status, or 128 + signal number if it was killed
+  std::string out;      ///< everything it wrote to stdout
+  std::string err;      ///< everything it wrote to stderr
+};
+
+/// Runs `argv[0]` with `argv` (no shell), stdin from /dev/null, and waits at most `timeout_s`
+/// (killed with SIGKILL after that, exit_code 137). `env` entries ("K=V") are added to the
+/// environment.
+CommandResult run_command(const std::vector<std::string>& argv, double timeout_s = 120.0,
+                          const std::vector<std::string>& env = {});
+
+}  // namespace np::test
