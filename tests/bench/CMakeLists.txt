@@ -1,0 +1,10 @@
+# Benchmark programs: each prints CSV figures (never a timed test). Run them from a release build:
+#   cmake --preset release && cmake --build --preset release && build/release/tests/bench/bench_sim
+function(np_add_bench name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE np_warnings ${ARG_LIBS})
+endfunction()
+
+# Each engineer adds their benchmark below, guarded so the tree builds while others land.
