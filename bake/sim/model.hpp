@@ -1,0 +1,99 @@
+#pragma once
+/// \file model.hpp
+/// The spring-mass noodle simulation's public surface (SPEC part A): a const `Model` compiled
+/// once from a `ModelSpec`, a mutable `State` (exactly what a checkpoint stores), reusable
+/// `Scratch` buffers and per-step `Stats`. One entry point: `step`.
+///
+/// CONTRACT pinned by the lead for the parallel build-out: sim-core implements it (and may add
+/// members and functions); bake-io calls it. Do not rename or remove what is declared here.
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "bake/sim/spec.hpp"
+
+namespace np::sim {
+
+/// Configuration compiled from a ModelSpec: topology, rest lengths, inverse masses, stiffness,
+/// pan, tool paths, step size. Never changes during a run. Members are sim-core's to define.
+struct Model;
+
+/// Builds the model. `spec` must already be validated (bake/scene does that with diagnostics).
+std::shared_ptr<const Model> compile_model(const ModelSpec& spec);
+
+/// Topology of a compiled model, as clip.h5 stores it.
+const std::vector<std::int32_t>& strand_offsets(const Model& model);  ///< [S+1]
+int mass_count(const Model& model);   ///< P
+int tool_count(const Model& model);   ///< T
+double step_dt_s(const Model& model); ///< seconds one `step` advances
+/// Steps per recorded frame: round(1 / (fps * dt)), at least 1.
+int steps_per_frame(const Model& model);
+/// A step size estimated to be stable for the model's integrator (for blow-up hints), s.
+double stable_dt_estimate_s(const Model& model);
+
+/// Everything that evolves. A checkpoint stores exactly these fields; resuming from them
+/// continues bit-identically.
+struct State {
+  Eigen::Matrix3Xd x;                 ///< [3 x P] m, positions
+  Eigen::Matrix3Xd v;                 ///< [3 x P] m/s, velocities
+  Eigen::Matrix3Xd tool;              ///< [3 x T] m, tool axis foot points (z = 0)
+  Eigen::Matrix3Xd tool_aux;          ///< [3 x T] tool path state (random walk heading, ...)
+  std::array<std::uint64_t, 4> rng{}; ///< the simulation's own RNG state
+  std::int64_t step = 0;              ///< steps taken since t = 0
+};
+
+/// Calls `f(name, std::span<double>)` for every float64 field of `state` and
+/// `f(name, std::span<std::uint64_t>)` for every integer field (step is visited as a
+/// one-element uint64 span via a bit cast), in a fixed order. Checkpoints, hashes and equality
+/// tests iterate State only through this, so a forgotten field breaks them all.
+template <class F>
+void for_each_field(State& state, F&& f);
+template <class F>
+void for_each_field(const State& state, F&& f);
+
+/// The initial state: noodles placed above the pan from `spec.placement` and the seed, at rest;
+/// tools at their path's t = 0. Deterministic.
+State initial_state(const Model& model);
+
+/// Per-step outputs (the clip's /frames/stats are those of a frame's last step).
+struct Stats {
+  std::int32_t contacts = 0;           ///< segment-segment + segment-tool contacts resolved
+  double kinetic_energy_j = 0.0;       ///< sum 1/2 m |v|^2
+  float max_strain = 0.0f;             ///< max |l - l0| / l0 over segments
+  std::int32_t interpenetrations = 0;  ///< non-neighbour segment pairs closer than D/2
+  bool finite = true;                  ///< false if any position or velocity is NaN/Inf
+};
+
+/// Reused buffers (broad-phase grid, contact lists, per-worker buffers) and the worker threads.
+/// `threads` = 1 is the reference; any thread count gives bit-identical results.
+class Scratch {
+ public:
+  Scratch(const Model& model, int threads);
+  ~Scratch();
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+  struct Impl;
+  Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Advances `state` by one step of `step_dt_s(model)` (with the model's substeps). Pure,
+/// deterministic, allocation-free after the first call, never throws.
+void step(const Model& model, State& state, Scratch& scratch, Stats& stats);
+
+/// Centre of gravity of all masses, m.
+Eigen::Vector3d centroid(const State& state);
+
+/// FNV-1a 64-bit hash over every State field (for benchmarks and determinism tests).
+std::uint64_t state_hash(const State& state);
+
+}  // namespace np::sim
+
+#include "bake/sim/state_fields.inl"
