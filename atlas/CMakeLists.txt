@@ -4,6 +4,7 @@
 add_library(np_atlas
   diagnostics.cpp
   interrupt.cpp
+  manifest_io.cpp
   progress.cpp
   staged_path.cpp
   yaml_strict.cpp
@@ -12,3 +13,9 @@ target_include_directories(np_atlas PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(np_atlas
   PUBLIC yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE np_warnings)
+
+# np_atlas_images: decodes atlas pages into plain buffers (OpenCV stays out of np_atlas).
+add_library(np_atlas_images manifest_images.cpp)
+target_link_libraries(np_atlas_images
+  PUBLIC np_atlas
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs np_warnings)

@@ -14,6 +14,9 @@ namespace np::atlas {
 inline constexpr const char* kFormat = "noodlepan-atlas";
 inline constexpr int kFormatVersion = 1;
 inline constexpr int kMaxPagePx = 4096;  ///< pages are at most this many pixels on a side
+inline constexpr int kMaxFrames = 1'000'000;  ///< readers reject manifests claiming more frames
+inline constexpr int kMaxPages = 4096;        ///< readers reject manifests listing more pages
+inline constexpr const char* kManifestFile = "atlas.json";  ///< the manifest's name in the atlas directory
 
 /// One page: a grid of cols x rows frames, frames first_frame .. first_frame + cols*rows - 1
 /// (the last page may be partly filled), stored row-major (frame k of the page at column
