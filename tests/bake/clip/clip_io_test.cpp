@@ -1,0 +1,302 @@
+// clip.h5 round trip, streaming writer with checkpoints and resume, and rejection of bad files.
+#include <catch2/catch.hpp>
+#include <hdf5.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "atlas/diagnostics.hpp"
+#include "bake/clip/clip_io.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace {
+
+using np::clip::Clip;
+
+/// A small clip with 3 strands (2, 3 and 4 masses), 2 tools and `frames` frames of distinct values.
+Clip make_clip(int frames, bool uniform = false) {
+  Clip c;
+  c.generator = "bake test";
+  c.scene_yaml = "scene: {name: t, seed: 7}\n# unicode: \xc3\xa9\n";
+  c.seed = 0xFFFFFFFFFFFFFFF1ull;  // needs all 64 bits
+  c.pan_radius_m = 0.1625;
+  c.wall_height_m = 0.064;
+  c.fps = 28.0;
+  c.tool_radius_m = 0.004;
+  c.strand_offsets = uniform ? std::vector<std::int32_t>{0, 3, 6, 9} : std::vector<std::int32_t>{0, 2, 5, 9};
+  c.diameter_m = {0.002f, 0.0025f, 0.003f};
+  const int P = c.mass_count();
+  for (int f = 0; f < frames; ++f) {
+    c.time_s.push_back(f / 28.0);
+    for (int i = 0; i < P * 3; ++i) c.positions.push_back(0.001f * static_cast<float>(f * 100 + i) + 1e-7f);
+    for (int i = 0; i < 2 * 3; ++i) c.tools.push_back(-0.01f * static_cast<float>(f + i));
+    for (int i = 0; i < 3; ++i) c.centroid.push_back(0.5f * static_cast<float>(f) + static_cast<float>(i));
+    c.stats.contacts.push_back(f * 3);
+    c.stats.kinetic_energy.push_back(1.0 / (f + 3.0));
+    c.stats.max_strain.push_back(0.01f * static_cast<float>(f));
+    c.stats.interpenetrations.push_back(f % 2);
+  }
+  return c;
+}
+
+void require_equal(const Clip& a, const Clip& b) {
+  REQUIRE(a.generator == b.generator);
+  REQUIRE(a.scene_yaml == b.scene_yaml);
+  REQUIRE(a.seed == b.seed);
+  REQUIRE(a.pan_radius_m == b.pan_radius_m);
+  REQUIRE(a.wall_height_m == b.wall_height_m);
+  REQUIRE(a.fps == b.fps);
+  REQUIRE(a.tool_radius_m == b.tool_radius_m);
+  REQUIRE(a.strand_offsets == b.strand_offsets);
+  REQUIRE(a.diameter_m == b.diameter_m);
+  REQUIRE(a.time_s == b.time_s);
+  REQUIRE(a.positions == b.positions);
+  REQUIRE(a.tools == b.tools);
+  REQUIRE(a.centroid == b.centroid);
+  REQUIRE(a.stats.contacts == b.stats.contacts);
+  REQUIRE(a.stats.kinetic_energy == b.stats.kinetic_energy);
+  REQUIRE(a.stats.max_strain == b.stats.max_strain);
+  REQUIRE(a.stats.interpenetrations == b.stats.interpenetrations);
+}
+
+/// Runs `f` and returns the UserError it throws (fails the test if none).
+template <class F>
+np::UserError expect_user_error(F&& f) {
+  try {
+    f();
+  } catch (const np::UserError& e) {
+    return e;
+  }
+  FAIL("expected np::UserError");
+  return np::UserError(np::ExitCode::kOk, "");
+}
+
+np::clip::FrameRecord frame_of(const Clip& c, int f) {
+  const auto P = static_cast<std::size_t>(c.mass_count());
+  const auto T = static_cast<std::size_t>(c.tool_count());
+  const auto fi = static_cast<std::size_t>(f);
+  np::clip::FrameRecord fr;
+  fr.time_s = c.time_s[fi];
+  fr.positions = {c.positions.data() + fi * P * 3, P * 3};
+  fr.tools = {c.tools.data() + fi * T * 3, T * 3};
+  fr.centroid = {c.centroid[fi * 3], c.centroid[fi * 3 + 1], c.centroid[fi * 3 + 2]};
+  fr.contacts = c.stats.contacts[fi];
+  fr.kinetic_energy = c.stats.kinetic_energy[fi];
+  fr.max_strain = c.stats.max_strain[fi];
+  fr.interpenetrations = c.stats.interpenetrations[fi];
+  return fr;
+}
+
+np::clip::ClipHeader header_of(const Clip& c) {
+  np::clip::ClipHeader h;
+  h.generator = c.generator;
+  h.scene_yaml = c.scene_yaml;
+  h.seed = c.seed;
+  h.pan_radius_m = c.pan_radius_m;
+  h.wall_height_m = c.wall_height_m;
+  h.fps = c.fps;
+  h.tool_radius_m = c.tool_radius_m;
+  h.strand_offsets = c.strand_offsets;
+  h.diameter_m = c.diameter_m;
+  h.tool_count = c.tool_count();
+  return h;
+}
+
+}  // namespace
+
+TEST_CASE("write_clip then read_clip gives back every value exactly") {
+  np::test::TempDir dir("clip");
+  const Clip c = make_clip(5);
+  np::clip::write_clip(c, (dir / "c.h5").string());
+  const Clip r = np::clip::read_clip((dir / "c.h5").string());
+  REQUIRE(r.frame_count() == 5);
+  REQUIRE(r.mass_count() == 9);
+  REQUIRE(r.tool_count() == 2);
+  require_equal(c, r);
+}
+
+TEST_CASE("a clip without tools and without frames round-trips") {
+  np::test::TempDir dir("clip");
+  Clip c = make_clip(0);
+  c.tool_radius_m = 0.0;
+  np::clip::write_clip(c, (dir / "c.h5").string());
+  const Clip r = np::clip::read_clip((dir / "c.h5").string());
+  REQUIRE(r.frame_count() == 0);
+  REQUIRE(r.tools.empty());
+  require_equal(c, r);
+}
+
+TEST_CASE("per-frame virtual views equal the rows of /frames/positions") {
+  np::test::TempDir dir("clip");
+  const Clip c = make_clip(3, true);
+  const std::string path = (dir / "c.h5").string();
+  np::clip::write_clip(c, path);
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  for (int i = 0; i < 3; ++i) {
+    const std::string name = "/frames/by_index/00000" + std::to_string(i);
+    const hid_t ds = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
+    REQUIRE(ds >= 0);
+    std::vector<float> v(27);
+    REQUIRE(H5Dread(ds, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0);
+    REQUIRE(std::memcmp(v.data(), c.frame_positions(i), 27 * sizeof(float)) == 0);
+    H5Dclose(ds);
+  }
+  // Uniform strands: connectivity is [S, M] = [3, 3], 0..8 in order.
+  const hid_t conn = H5Dopen2(f, "/topology/connectivity", H5P_DEFAULT);
+  std::vector<std::int32_t> ci(9);
+  REQUIRE(H5Dread(conn, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, ci.data()) >= 0);
+  for (int i = 0; i < 9; ++i) REQUIRE(ci[static_cast<std::size_t>(i)] == i);
+  H5Dclose(conn);
+  H5Fclose(f);
+}
+
+TEST_CASE("resume drops frames after the last checkpoint and continues identically") {
+  np::test::TempDir dir("clip");
+  const Clip c = make_clip(6);
+  const auto path = dir / "partial.h5";
+  np::clip::Checkpoint cp;
+  cp.frame_count = 3;
+  cp.fields.push_back({"x", {1.0, 2.0 / 3.0, -0.0, 5e-300, 7.0, 8.0}, {}, 3});
+  cp.fields.push_back({"rng", {}, {0xDEADBEEFCAFEBABEull, 1, 2, 3}, 1});
+  cp.fields.push_back({"step", {}, {42}, 1});
+  {
+    auto w = np::clip::ClipWriter::create(path, header_of(c));
+    for (int f = 0; f < 3; ++f) w.append(frame_of(c, f));
+    w.write_checkpoint(cp);
+    w.append(frame_of(c, 3));  // lost: after the checkpoint
+    w.append(frame_of(c, 4));
+    w.close();
+  }
+  // An unfinished clip is refused by the reader.
+  const np::UserError e = expect_user_error([&] { np::clip::read_clip(path.string()); });
+  REQUIRE(e.code() == np::ExitCode::kBadInput);
+  REQUIRE(std::string(e.what()).find("--resume") != std::string::npos);
+
+  auto w = np::clip::ClipWriter::resume(path);
+  REQUIRE(w.frame_count() == 3);
+  REQUIRE(w.resumed_checkpoint().has_value());
+  const np::clip::Checkpoint& got = *w.resumed_checkpoint();
+  REQUIRE(got.frame_count == 3);
+  REQUIRE(got.fields.size() == 3);
+  REQUIRE(got.find("x")->f64 == cp.fields[0].f64);
+  REQUIRE(std::signbit(got.find("x")->f64[2]));
+  REQUIRE(got.find("x")->columns == 3);
+  REQUIRE(got.find("rng")->u64 == cp.fields[1].u64);
+  REQUIRE(got.find("step")->u64 == std::vector<std::uint64_t>{42});
+  REQUIRE(w.header().strand_offsets == c.strand_offsets);
+  REQUIRE(w.header().scene_yaml == c.scene_yaml);
+  for (int f = 3; f < 6; ++f) w.append(frame_of(c, f));
+  w.finalize();
+  require_equal(c, np::clip::read_clip(path.string()));
+}
+
+TEST_CASE("resume refuses a file without a checkpoint or a finished clip") {
+  np::test::TempDir dir("clip");
+  const Clip c = make_clip(2);
+  const auto path = dir / "p.h5";
+  {
+    auto w = np::clip::ClipWriter::create(path, header_of(c));
+    w.append(frame_of(c, 0));
+    w.close();
+  }
+  np::UserError e = expect_user_error([&] { np::clip::ClipWriter::resume(path); });
+  REQUIRE(e.code() == np::ExitCode::kBadInput);
+  REQUIRE(std::string(e.what()).find("no checkpoint") != std::string::npos);
+
+  np::clip::write_clip(c, (dir / "done.h5").string());
+  e = expect_user_error([&] { np::clip::ClipWriter::resume(dir / "done.h5"); });
+  REQUIRE(std::string(e.what()).find("already complete") != std::string::npos);
+}
+
+TEST_CASE("read_clip rejects a missing file with exit 2 naming it") {
+  np::test::TempDir dir("clip");
+  const std::string path = (dir / "nope.h5").string();
+  const np::UserError e = expect_user_error([&] { np::clip::read_clip(path); });
+  REQUIRE(e.code() == np::ExitCode::kBadInput);
+  REQUIRE(std::string(e.what()).find(path) == 0);
+  REQUIRE(std::string(e.what()).find("no such file") != std::string::npos);
+}
+
+TEST_CASE("read_clip rejects a file that is not HDF5") {
+  np::test::TempDir dir("clip");
+  const auto path = dir.write("scene.yaml", "scene: {name: x}\n");
+  const np::UserError e = expect_user_error([&] { np::clip::read_clip(path.string()); });
+  REQUIRE(e.code() == np::ExitCode::kBadInput);
+  REQUIRE(std::string(e.what()).find("not an HDF5 file") != std::string::npos);
+  REQUIRE(std::string(e.what()).find('\n') == std::string::npos);
+}
+
+TEST_CASE("read_clip rejects a truncated clip") {
+  np::test::TempDir dir("clip");
+  const std::string path = (dir / "c.h5").string();
+  np::clip::write_clip(make_clip(20), path);
+  const auto size = std::filesystem::file_size(path);
+  for (const double keep : {0.5, 0.9}) {
+    const std::string cut = (dir / ("cut" + std::to_string(keep) + ".h5")).string();
+    std::filesystem::copy_file(path, cut);
+    std::filesystem::resize_file(cut, static_cast<std::uintmax_t>(static_cast<double>(size) * keep));
+    const np::UserError e = expect_user_error([&] { np::clip::read_clip(cut); });
+    REQUIRE(e.code() == np::ExitCode::kBadInput);
+    REQUIRE(std::string(e.what()).find(cut) == 0);
+  }
+}
+
+TEST_CASE("read_clip rejects a foreign HDF5 file and a wrong format version") {
+  np::test::TempDir dir("clip");
+  const std::string foreign = (dir / "foreign.h5").string();
+  const hid_t f = H5Fcreate(foreign.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  H5Fclose(f);
+  np::UserError e = expect_user_error([&] { np::clip::read_clip(foreign); });
+  REQUIRE(e.code() == np::ExitCode::kBadInput);
+  REQUIRE(std::string(e.what()).find("'format'") != std::string::npos);
+
+  const std::string future = (dir / "future.h5").string();
+  np::clip::write_clip(make_clip(2), future);
+  const hid_t g = H5Fopen(future.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hid_t a = H5Aopen(g, "format_version", H5P_DEFAULT);
+  const std::int32_t two = 2;
+  H5Awrite(a, H5T_NATIVE_INT32, &two);
+  H5Aclose(a);
+  H5Fclose(g);
+  e = expect_user_error([&] { np::clip::read_clip(future); });
+  REQUIRE(e.code() == np::ExitCode::kBadInput);
+  REQUIRE(std::string(e.what()).find("format_version 2") != std::string::npos);
+}
+
+TEST_CASE("read_clip rejects datasets whose shapes disagree, naming the dataset") {
+  np::test::TempDir dir("clip");
+  const std::string path = (dir / "c.h5").string();
+  np::clip::write_clip(make_clip(2), path);
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  H5Ldelete(f, "/topology/diameter_m", H5P_DEFAULT);
+  const hsize_t n = 2;  // 3 strands in strand_offsets
+  const hid_t sp = H5Screate_simple(1, &n, nullptr);
+  const hid_t ds = H5Dcreate2(f, "/topology/diameter_m", H5T_IEEE_F32LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const float d[2] = {0.1f, 0.2f};
+  H5Dwrite(ds, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, d);
+  H5Dclose(ds);
+  H5Sclose(sp);
+  H5Fclose(f);
+  const np::UserError e = expect_user_error([&] { np::clip::read_clip(path); });
+  REQUIRE(e.code() == np::ExitCode::kBadInput);
+  const std::string msg = e.what();
+  REQUIRE(msg.find("/topology/diameter_m") != std::string::npos);
+  REQUIRE(msg.find("[2]") != std::string::npos);
+  REQUIRE(msg.find("[3]") != std::string::npos);
+}
+
+TEST_CASE("the XDMF sidecar names one plain dataset per frame and explicit connectivity") {
+  np::test::TempDir dir("clip");
+  const Clip c = make_clip(2, true);
+  np::clip::write_xdmf(dir / "c.xmf", "c.h5", header_of(c), c.time_s);
+  std::ifstream in(dir / "c.xmf");
+  const std::string x((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  REQUIRE(x.find("TopologyType=\"Polyline\" NumberOfElements=\"3\" NodesPerElement=\"3\"") != std::string::npos);
+  REQUIRE(x.find("c.h5:/frames/by_index/000001") != std::string::npos);
+  REQUIRE(x.find("c.h5:/topology/connectivity") != std::string::npos);
+  REQUIRE(x.find("HyperSlab") == std::string::npos);
+  REQUIRE(x.find("<Time Value=\"0.035714285714285712\"/>") != std::string::npos);
+}
