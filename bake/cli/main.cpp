@@ -45,8 +45,14 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);  // prints help/version on stdout, errors on stderr
-    return rc == 0 ? 0 : np::to_int(np::ExitCode::kBadInput);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help / --version
+    // Argument errors are bad input, reported as one line like every other user error.
+    std::string what = e.what();
+    for (char& c : what) {
+      if (c == '\n') c = ' ';
+    }
+    std::cerr << "bake: error: " << what << " (fix: run 'bake --help' or 'bake SUBCOMMAND --help')\n";
+    return np::to_int(np::ExitCode::kBadInput);
   }
 
   np::install_interrupt_handlers();
