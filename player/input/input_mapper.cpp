@@ -1,0 +1,112 @@
+#include "player/input/input_mapper.hpp"
+
+namespace np::input {
+namespace {
+
+Eigen::Vector3d vec(const InputEvent& e) { return {e.v[0], e.v[1], e.v[2]}; }
+
+}  // namespace
+
+InputMapper::InputMapper(MapperSettings settings) : settings_(settings), keyboard_(settings.keyboard) {
+  wii_.filter = TiltFilter(settings.filter);
+  pad_.filter = TiltFilter(settings.filter);
+}
+
+void InputMapper::on_accel(Imu& imu, const Eigen::Vector3d& f_pan, double t_s) {
+  const double dt = imu.last_accel_t_s < 0.0 ? 0.0 : t_s - imu.last_accel_t_s;
+  imu.filter.update(f_pan, imu.has_gyro ? &imu.last_gyro_rad_s : nullptr, dt);
+  imu.last_accel_t_s = t_s;
+}
+
+void InputMapper::push(const InputEvent& e) {
+  ++events_;
+  switch (e.kind) {
+    case EventKind::kWiiAccel:
+      on_accel(wii_, wiimote_accel_to_pan(vec(e), settings_.wiimote), e.t_s);
+      break;
+    case EventKind::kWiiGyro:
+      wii_.last_gyro_rad_s = wiimote_gyro_to_pan(vec(e), settings_.wiimote);
+      wii_.has_gyro = true;
+      break;
+    case EventKind::kPadAccel:
+      on_accel(pad_, sdl_accel_to_pan(vec(e)), e.t_s);
+      break;
+    case EventKind::kPadGyro:
+      pad_.last_gyro_rad_s = sdl_gyro_to_pan(vec(e));
+      pad_.has_gyro = true;
+      break;
+    case EventKind::kButton: {
+      activity_ = true;
+      const auto b = static_cast<Button>(e.code);
+      if (b == Button::kReset && e.down) reset_ = true;
+      if (b == Button::kQuit && e.down) quit_ = true;
+      if (b == Button::kSpatula) spatula_.active = e.down;
+      keyboard_.set_button(b, e.down);
+      break;
+    }
+    case EventKind::kPointer:
+      activity_ = true;
+      spatula_.position_m = {e.v[0] * settings_.pan_radius_m, e.v[1] * settings_.pan_radius_m, 0.0};
+      spatula_.yaw_rad = e.v[2];
+      break;
+    case EventKind::kConnected:
+    case EventKind::kDisconnected: {
+      const auto s = static_cast<std::size_t>(e.code);
+      if (s < connected_.size()) connected_[s] = e.kind == EventKind::kConnected;
+      // A device that comes back starts afresh: its old bias and tilt may no longer hold.
+      Imu* imu = static_cast<Source>(e.code) == Source::kWiimote      ? &wii_
+                 : static_cast<Source>(e.code) == Source::kController ? &pad_
+                                                                      : nullptr;
+      if (imu != nullptr) {
+        imu->filter.reset();
+        imu->has_gyro = false;
+        imu->last_accel_t_s = -1.0;
+      }
+      break;
+    }
+  }
+}
+
+FrameInput InputMapper::end_frame(double now_s, double dt_s) {
+  FrameInput out;
+  const MotionEstimate& keys = keyboard_.advance(dt_s);
+  const auto fresh = [&](const Imu& imu) {
+    return imu.last_accel_t_s >= 0.0 && now_s - imu.last_accel_t_s <= settings_.imu_timeout_s;
+  };
+  // The most recently heard motion controller drives the pan; the keyboard otherwise.
+  const Imu* imu = nullptr;
+  if (fresh(wii_)) imu = &wii_;
+  if (fresh(pad_) && (imu == nullptr || pad_.last_accel_t_s > imu->last_accel_t_s)) imu = &pad_;
+  if (imu != nullptr && !keyboard_.active()) {
+    out.motion = imu->filter.estimate();
+    out.imu_driving = true;
+  } else {
+    out.motion = keys;
+  }
+  out.spatula = spatula_;
+  out.reset = reset_;
+  out.quit = quit_;
+  // A motion controller counts as activity while it moves or holds the pan visibly tilted.
+  const bool imu_moving = imu != nullptr && (out.motion.accel_m_s2.norm() > 0.5 ||
+                                             out.motion.angular_velocity_rad_s.norm() > 0.2 ||
+                                             tilt_angle_rad(out.motion.orientation) > 0.09);
+  out.activity = activity_ || keyboard_.active() || imu_moving;
+  out.events = events_;
+  reset_ = false;
+  activity_ = false;
+  events_ = 0;
+  return out;
+}
+
+void InputMapper::reset() {
+  keyboard_.reset();
+  for (Imu* imu : {&wii_, &pad_}) {
+    const Eigen::Vector3d bias = imu->filter.gyro_bias();
+    imu->filter.reset();
+    imu->filter.set_gyro_bias(bias);  // the bias is a property of the device, keep it
+    imu->last_accel_t_s = -1.0;
+  }
+  spatula_ = SpatulaCommand{};
+}
+
+}  // namespace np::input
