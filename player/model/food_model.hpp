@@ -321,6 +321,8 @@ void step(const Model& model, State& state, Scratch& scratch, Stats& stats, cons
 double volume(const Model& model, const State& state);
 /// G_c [2.4] of heights `f` (pan-frame xy, m); the pan centre when the volume is zero.
 Eigen::Vector2d centre_of_gravity(const Model& model, const std::vector<double>& f);
+/// Steepest 4-neighbour slope |f_i - f_j| / |m_i - m_j| of heights `f` (rise / run).
+double max_slope(const Model& model, const std::vector<double>& f);
 /// Position (pan frame, m) of grid point (i, j), whether or not it is a cell.
 Eigen::Vector2d grid_point_m(const Model& model, int i, int j);
 /// Texture coordinate of corner k (0..3, in `Model::quads` order) of quad q: the corner's

@@ -1,0 +1,178 @@
+/// \file grid.cpp
+/// B1: the heightfield grid over the circular floor, its index lists, the initial food shape,
+/// volume [2.1][2.2] and centre of gravity [2.4].
+
+#include <algorithm>
+#include <cmath>
+
+#include "player/model/food_model.hpp"
+#include "player/model/stages.hpp"
+
+namespace np::food {
+
+int Model::cell_at(int i, int j) const {
+  if (i < 0 || j < 0 || i >= grid_nx || j >= grid_ny) return -1;
+  return grid_to_cell[static_cast<std::size_t>(i + grid_nx * j)];
+}
+
+Eigen::Vector2d grid_point_m(const Model& model, int i, int j) {
+  return model.grid_origin_m + model.cell_size_m * Eigen::Vector2d(i, j);
+}
+
+namespace {
+
+void build_cells(Model& m) {
+  const PanConfig& pan = m.config.pan;
+  const int n = std::max(3, pan.grid_points_across);
+  m.grid_nx = n;
+  m.grid_ny = n;
+  m.cell_size_m = 2.0 * pan.radius_m / (n - 1);
+  // Symmetric about the axis: point k sits at (k - (n-1)/2) h, so the thesis grid (n = 21) has
+  // points at integer multiples of r/10 and exactly 317 of them inside the circle.
+  const double half = 0.5 * (n - 1);
+  m.grid_origin_m = Eigen::Vector2d(-half * m.cell_size_m, -half * m.cell_size_m);
+  const double r2 = pan.radius_m * pan.radius_m * (1.0 + 1e-9);
+  m.grid_to_cell.assign(static_cast<std::size_t>(n) * n, -1);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const double x = (i - half) * m.cell_size_m;
+      const double y = (j - half) * m.cell_size_m;
+      if (x * x + y * y > r2) continue;
+      m.grid_to_cell[static_cast<std::size_t>(i + n * j)] = static_cast<int>(m.position_m.size());
+      m.cell_i.push_back(i);
+      m.cell_j.push_back(j);
+      m.position_m.emplace_back(x, y);
+      m.area_m2.push_back(m.cell_size_m * m.cell_size_m);  // [2.1] S: uniform here, kept per cell
+    }
+  }
+}
+
+void build_lists(Model& m) {
+  const int n_cells = m.cell_count();
+  const double r = m.config.pan.radius_m;
+  m.neighbours.resize(static_cast<std::size_t>(n_cells));
+  m.rim_distance_m.resize(static_cast<std::size_t>(n_cells));
+  for (int c = 0; c < n_cells; ++c) {
+    const int i = m.cell_i[c], j = m.cell_j[c];
+    auto& nb = m.neighbours[c];
+    nb[kPosX] = m.cell_at(i + 1, j);
+    nb[kNegX] = m.cell_at(i - 1, j);
+    nb[kPosY] = m.cell_at(i, j + 1);
+    nb[kNegY] = m.cell_at(i, j - 1);
+    if (nb[kPosX] >= 0) m.edges.push_back({c, nb[kPosX]});
+    if (nb[kPosY] >= 0) m.edges.push_back({c, nb[kPosY]});
+    const double radius = m.position_m[c].norm();
+    m.rim_distance_m[c] = std::max(0.0, r - radius);
+    // [2.9]/[2.10] N_side: the cells touching the wall, as a band of fixed width.
+    if (m.rim_distance_m[c] <= m.config.pan.wall_band_m) {
+      m.wall_cells.push_back(c);
+      m.wall_normal.push_back(radius > 0.0 ? Eigen::Vector2d(m.position_m[c] / radius) : Eigen::Vector2d(1.0, 0.0));
+    }
+    const int c10 = m.cell_at(i + 1, j), c11 = m.cell_at(i + 1, j + 1), c01 = m.cell_at(i, j + 1);
+    if (c10 >= 0 && c11 >= 0 && c01 >= 0) m.quads.push_back({c, c10, c11, c01});
+  }
+}
+
+void build_loop(Model& m, const AtlasLoop& loop) {
+  m.loop = loop;
+  const int frames = std::max(0, loop.frame_count);
+  m.loop.frame_count = frames;
+  if (!(m.loop.fps > 0.0) || !std::isfinite(m.loop.fps)) m.loop.fps = 28.0;
+  if (static_cast<int>(m.loop.centroid_m.size()) != frames) m.loop.centroid_m.clear();
+  // CSR by source frame; transitions naming frames outside the atlas are ignored.
+  m.transition_offsets.assign(static_cast<std::size_t>(frames) + 1, 0);
+  for (const auto& t : loop.transitions)
+    if (t[0] >= 0 && t[0] < frames && t[1] >= 0 && t[1] < frames && t[0] != t[1]) ++m.transition_offsets[t[0] + 1];
+  for (int f = 0; f < frames; ++f) m.transition_offsets[f + 1] += m.transition_offsets[f];
+  m.transition_targets.assign(static_cast<std::size_t>(m.transition_offsets[frames]), 0);
+  std::vector<int> fill(m.transition_offsets.begin(), m.transition_offsets.end() - 1);
+  for (const auto& t : loop.transitions)
+    if (t[0] >= 0 && t[0] < frames && t[1] >= 0 && t[1] < frames && t[0] != t[1])
+      m.transition_targets[fill[t[0]]++] = t[1];
+}
+
+}  // namespace
+
+Model compile_model(const ModelConfig& config, const AtlasLoop& loop) {
+  Model m;
+  m.config = config;
+  build_cells(m);
+  build_lists(m);
+  build_loop(m, loop);
+  return m;
+}
+
+double volume(const Model& model, const State& state) {
+  double v = 0.0;  // [2.2] V_c = Σ_N S f   ([2.1] per cell)
+  for (std::size_t c = 0; c < state.height_m.size(); ++c) v += model.area_m2[c] * state.height_m[c];
+  return v;
+}
+
+Eigen::Vector2d centre_of_gravity(const Model& model, const std::vector<double>& f) {
+  // [2.4] G_c = (1/V_c) Σ S f m_ij   (S kept so non-uniform cells stay right)
+  double v = 0.0;
+  Eigen::Vector2d g(0.0, 0.0);
+  for (std::size_t c = 0; c < f.size(); ++c) {
+    const double w = model.area_m2[c] * f[c];
+    v += w;
+    g += w * model.position_m[c];
+  }
+  return v > 0.0 ? Eigen::Vector2d(g / v) : Eigen::Vector2d(0.0, 0.0);
+}
+
+double max_slope(const Model& model, const std::vector<double>& f) {
+  double s = 0.0;
+  const double inv_run = 1.0 / model.cell_size_m;
+  for (const auto& e : model.edges) s = std::max(s, std::abs(f[e[0]] - f[e[1]]) * inv_run);
+  return s;
+}
+
+Scratch make_scratch(const Model& model) {
+  const auto n = static_cast<std::size_t>(model.cell_count());
+  Scratch s;
+  s.pan_add_m.assign(n, 0.0);
+  s.tool_delta_m.assign(n, 0.0);
+  s.collapse_m.assign(n, 0.0);
+  s.boundary_m.assign(n, 0.0);
+  return s;
+}
+
+State initial_state(const Model& model) {
+  const ModelConfig& cfg = model.config;
+  const auto n = static_cast<std::size_t>(model.cell_count());
+  State s;
+  s.height_m.assign(n, 0.0);
+  double shape_volume = 0.0;
+  if (cfg.food.shape == InitialShape::kMound) {
+    const double rm = cfg.food.mound_radius_m;
+    for (std::size_t c = 0; c < n; ++c) {
+      const double q = model.position_m[c].squaredNorm() / (rm * rm);
+      s.height_m[c] = std::max(0.0, 1.0 - q);
+      shape_volume += model.area_m2[c] * s.height_m[c];
+    }
+  }
+  if (!(shape_volume > 0.0)) {  // flat, or a mound smaller than one cell
+    shape_volume = 0.0;
+    for (std::size_t c = 0; c < n; ++c) {
+      s.height_m[c] = 1.0;
+      shape_volume += model.area_m2[c];
+    }
+  }
+  if (shape_volume > 0.0)
+    for (double& f : s.height_m) f *= cfg.food.volume_m3 / shape_volume;
+  s.previous_height_m = s.height_m;
+  s.initial_volume_m3 = volume(model, s);
+  s.gc_m = centre_of_gravity(model, s.height_m);
+  s.previous_gc_m = s.gc_m;
+  s.tex_offset_m.assign(static_cast<std::size_t>(model.quad_count()), Eigen::Vector2d::Zero());
+  s.tex_velocity_m.assign(static_cast<std::size_t>(model.quad_count()), Eigen::Vector2d::Zero());
+  s.existence_m.assign(static_cast<std::size_t>(std::max(0, cfg.spill.existence_particles)), Eigen::Vector3f::Zero());
+  s.free_particles.reserve(static_cast<std::size_t>(std::max(0, cfg.spill.max_free_particles)));
+  s.rng = cfg.seed;
+  detail::rng_next(s.rng);
+  s.clock.rate = cfg.clock.rest_rate;
+  detail::draw_existence_particles(model, s);
+  return s;
+}
+
+}  // namespace np::food
