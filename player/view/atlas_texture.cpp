@@ -1,0 +1,77 @@
+#include "player/view/atlas_texture.hpp"
+
+#include <epoxy/gl.h>
+
+#include "atlas/diagnostics.hpp"
+
+namespace np::view {
+namespace {
+
+GLuint make_array(GLenum internal_format, int w, int h, int layers) {
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, tex);
+  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, static_cast<GLint>(internal_format), w, h, layers, 0, GL_RGBA,
+               GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+  const float border[4] = {0.5f, 0.5f, 1.0f, 0.0f};  // transparent colour, flat normal
+  glTexParameterfv(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_BORDER_COLOR, border);
+  return tex;
+}
+
+}  // namespace
+
+AtlasTexture::AtlasTexture(const atlas::LoadedAtlas& atlas) {
+  const atlas::Manifest& m = atlas.manifest;
+  GLint max_layers = 0;
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &max_layers);
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  const std::string file = (atlas.dir / "atlas.json").string();
+  if (m.frame_count > max_layers) {
+    fail_input(file, "frame_count", "the atlas has " + std::to_string(m.frame_count) + " frames; this GL holds at most " +
+                                        std::to_string(max_layers) + " in a texture array",
+               "re-render it with fewer frames (bake render)");
+  }
+  if (m.frame_width_px > max_size || m.frame_height_px > max_size) {
+    fail_input(file, "frame", "frames of " + std::to_string(m.frame_width_px) + " px exceed this GL's limit of " +
+                                  std::to_string(max_size) + " px",
+               "re-render with a smaller --frame-size");
+  }
+  frame_count_ = m.frame_count;
+  extent_m_ = m.extent_m;
+  color_ = make_array(GL_RGBA8, m.frame_width_px, m.frame_height_px, m.frame_count);
+  normal_ = make_array(GL_RGB8, m.frame_width_px, m.frame_height_px, m.frame_count);
+
+  // Upload each frame straight out of its page: the unpack state selects the frame's rectangle.
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  for (int f = 0; f < m.frame_count; ++f) {
+    const atlas::FrameRect r = atlas::frame_rect(m, f);
+    const atlas::LayerImages& page = atlas.pages.at(static_cast<std::size_t>(r.page));
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, page.width_px);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, r.x_px);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, r.y_px);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, color_);
+    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, f, r.width_px, r.height_px, 1, GL_RGBA, GL_UNSIGNED_BYTE,
+                    page.color.data());
+    glBindTexture(GL_TEXTURE_2D_ARRAY, normal_);
+    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, f, r.width_px, r.height_px, 1, GL_RGB, GL_UNSIGNED_BYTE,
+                    page.normal.data());
+  }
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  bytes_ = static_cast<std::size_t>(m.frame_width_px) * static_cast<std::size_t>(m.frame_height_px) *
+           static_cast<std::size_t>(m.frame_count) * 7;
+}
+
+AtlasTexture::~AtlasTexture() {
+  const GLuint t[2] = {color_, normal_};
+  glDeleteTextures(2, t);
+}
+
+}  // namespace np::view
