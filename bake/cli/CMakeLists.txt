@@ -9,3 +9,5 @@ add_executable(bake
 )
 target_include_directories(bake PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bake PRIVATE np_atlas CLI11::CLI11 np_warnings)
+# bake simulate / validate (bake-io)
+target_link_libraries(bake PRIVATE np_scene np_clip np_sim)
