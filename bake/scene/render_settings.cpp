@@ -33,4 +33,13 @@ RenderSettings read_render_settings(yaml::MapReader r) {
   return s;
 }
 
+RenderSettings render_settings_from_scene_text(const std::string& scene_yaml, const std::string& name,
+                                               Diagnostics& diag) {
+  if (scene_yaml.empty()) return RenderSettings{};
+  const std::optional<yaml::Document> doc = yaml::load_string(scene_yaml, name, diag);
+  if (!doc) return RenderSettings{};
+  if (!doc->root.IsMap()) return RenderSettings{};
+  return read_render_settings(yaml::MapReader(doc->root["render"], name, "render", diag));
+}
+
 }  // namespace np::bake

@@ -4,6 +4,7 @@
 /// `bake validate` checks it) and read back from the clip's stored scene text at render time.
 
 #include <array>
+#include <string>
 
 #include "atlas/yaml_strict.hpp"
 
@@ -24,5 +25,11 @@ struct RenderSettings {
 
 /// Reads a `render:` mapping; problems go to the reader's diagnostics. Calls `finish()`.
 RenderSettings read_render_settings(yaml::MapReader render);
+
+/// Reads only the `render:` section of a whole scene text (e.g. the scene a clip stores), with
+/// the defaults above for everything absent; other sections are not looked at. `name` is the
+/// file name diagnostics report (the clip's path). An empty text gives the defaults.
+RenderSettings render_settings_from_scene_text(const std::string& scene_yaml, const std::string& name,
+                                               Diagnostics& diag);
 
 }  // namespace np::bake

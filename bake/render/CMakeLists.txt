@@ -1,0 +1,16 @@
+# np_render: the OpenCV renderer of clip frames (capsule ray-casting, shading, supersampling),
+# the transition table, the atlas writer and the preview (video + contact sheet).
+# OpenSSL (libssl-dev) provides the SHA-256 the manifest records for its source clip.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+add_library(np_render
+  atlas_writer.cpp
+  capsule_raster.cpp
+  frame_renderer.cpp
+  preview.cpp
+  sha256.cpp
+  transitions.cpp
+)
+target_include_directories(np_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(np_render
+  PUBLIC np_atlas np_atlas_images np_scene opencv_core Threads::Threads
+  PRIVATE opencv_imgproc opencv_imgcodecs opencv_videoio OpenSSL::Crypto np_warnings)

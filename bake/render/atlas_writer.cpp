@@ -1,0 +1,236 @@
+#include "bake/render/atlas_writer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "atlas/diagnostics.hpp"
+#include "atlas/interrupt.hpp"
+#include "atlas/manifest_io.hpp"
+#include "atlas/staged_path.hpp"
+#include "bake/render/frame_view.hpp"
+
+namespace fs = std::filesystem;
+
+namespace np::render {
+namespace {
+
+std::array<double, 3> frame_centroid(const clip::Clip& clip, int f) {
+  if (clip.centroid.size() == static_cast<std::size_t>(clip.frame_count()) * 3) {
+    const float* c = &clip.centroid[static_cast<std::size_t>(f) * 3];
+    return {c[0], c[1], c[2]};
+  }
+  std::array<double, 3> c{0.0, 0.0, 0.0};
+  const float* p = clip.frame_positions(f);
+  const int n = clip.mass_count();
+  for (int i = 0; i < n; ++i) {
+    for (int d = 0; d < 3; ++d) c[static_cast<std::size_t>(d)] += p[3 * i + d];
+  }
+  for (double& x : c) x /= std::max(1, n);
+  return c;
+}
+
+StrandTopology topology_of(const clip::Clip& clip) { return {clip.strand_offsets, clip.diameter_m}; }
+
+}  // namespace
+
+std::string page_file_name(const std::string& layer, int page) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "-%03d.png", page);
+  return layer + buf;
+}
+
+AtlasLayout plan_layout(int frame_count, int frame_size_px, int max_page_px) {
+  AtlasLayout l;
+  const int per_side = std::max(1, std::min(max_page_px, atlas::kMaxPagePx) / frame_size_px);
+  l.cols = std::min(frame_count, per_side);
+  const int rows_needed = (frame_count + l.cols - 1) / l.cols;
+  l.rows_full = std::min(rows_needed, per_side);
+  l.pages = (frame_count + l.frames_per_page() - 1) / l.frames_per_page();
+  return l;
+}
+
+double height_scale_for(const clip::Clip& clip) {
+  double top = 0.0;
+  for (int s = 0; s < clip.strand_count(); ++s) {
+    const double r = 0.5 * clip.diameter_m[static_cast<std::size_t>(s)];
+    for (int f = 0; f < clip.frame_count(); ++f) {
+      const float* p = clip.frame_positions(f);
+      for (int i = clip.strand_offsets[static_cast<std::size_t>(s)]; i < clip.strand_offsets[static_cast<std::size_t>(s) + 1]; ++i) {
+        top = std::max(top, p[3 * i + 2] + r);
+      }
+    }
+  }
+  // Never finer than 1 um per unit, never zero.
+  return std::max(top, 65535.0 * 1e-9) / 65535.0;
+}
+
+void check_render_inputs(const clip::Clip& clip, const AtlasOptions& o, const std::string& clip_name) {
+  const int s = o.frame_size_px;
+  if (s <= 0 || s % 2 != 0) {
+    fail_input("", "--frame-size", "frame size " + std::to_string(s) + " px is not a positive even number",
+               "give an even number of pixels such as " + std::to_string(s <= 0 ? 256 : s + 1));
+  }
+  if (s > atlas::kMaxPagePx) {
+    fail_input("", "--frame-size", "frame size " + std::to_string(s) + " px does not fit a page of at most " +
+                                       std::to_string(atlas::kMaxPagePx) + " px",
+               "use a frame size of at most " + std::to_string(atlas::kMaxPagePx));
+  }
+  if (o.max_page_px < s || o.max_page_px > atlas::kMaxPagePx) {
+    fail_input("", "--max-page", "page limit " + std::to_string(o.max_page_px) + " px must lie in " + std::to_string(s) +
+                                     ".." + std::to_string(atlas::kMaxPagePx) + " (frame size..format limit)",
+               "use a page limit of at least the frame size");
+  }
+  if (o.supersample < 1 || o.supersample > 4) {
+    fail_input("", "--supersample", std::to_string(o.supersample) + " is outside 1..4", "use 1, 2, 3 or 4");
+  }
+  if (clip.frame_count() == 0) {
+    fail_input(clip_name, "/frames/time_s", "the clip has no frames", "bake it again with a positive scene.duration_s");
+  }
+  const int pages = plan_layout(clip.frame_count(), s, o.max_page_px).pages;
+  if (pages > atlas::kMaxPages) {
+    fail_input(clip_name, "/frames", std::to_string(clip.frame_count()) + " frames of " + std::to_string(s) +
+                                         " px need " + std::to_string(pages) + " pages, more than " +
+                                         std::to_string(atlas::kMaxPages),
+               "use a smaller --frame-size or a shorter clip");
+  }
+  if (clip.mass_count() == 0 || clip.diameter_m.size() != static_cast<std::size_t>(clip.strand_count())) {
+    fail_input(clip_name, "/topology", "the clip has no noodles", "bake it again from a scene with noodles");
+  }
+  if (!(clip.pan_radius_m > 0.0) || !std::isfinite(clip.pan_radius_m)) {
+    fail_input(clip_name, "/pan", "the pan radius is missing or not positive", "bake the clip again with 'bake simulate'");
+  }
+  if (!(clip.fps > 0.0)) fail_input(clip_name, "/frames", "the clip's fps is not positive", "bake the clip again");
+  for (std::size_t i = 0; i < clip.positions.size(); ++i) {
+    if (!std::isfinite(clip.positions[i])) {
+      const std::size_t per = static_cast<std::size_t>(clip.mass_count()) * 3;
+      fail_input(clip_name, "/frames/positions", "frame " + std::to_string(i / per) + " holds a non-finite position",
+                 "the simulation blew up; bake it again with a smaller solver.dt_s");
+    }
+  }
+}
+
+AtlasRenderer::AtlasRenderer(const clip::Clip& clip, const bake::RenderSettings& settings, const AtlasOptions& o)
+    : clip_(clip),
+      options_(o),
+      layout_(plan_layout(clip.frame_count(), o.frame_size_px, o.max_page_px)),
+      renderer_(settings, topology_of(clip), o.frame_size_px, o.supersample, 2.0 * clip.pan_radius_m,
+                height_scale_for(clip)) {
+  atlas::Manifest& m = manifest_;
+  m.frame_width_px = o.frame_size_px;
+  m.frame_height_px = o.frame_size_px;
+  m.extent_m = 2.0 * clip.pan_radius_m;
+  m.height_scale_m = height_scale_for(clip);
+  m.fps = clip.fps;
+  m.frame_count = clip.frame_count();
+  for (int p = 0; p < layout_.pages; ++p) {
+    const int first = p * layout_.frames_per_page();
+    const int in_page = std::min(layout_.frames_per_page(), m.frame_count - first);
+    const int rows = (in_page + layout_.cols - 1) / layout_.cols;
+    m.pages.push_back({page_file_name("color", p), page_file_name("normal", p), page_file_name("height", p), first,
+                       layout_.cols, rows});
+  }
+  for (int f = 0; f < m.frame_count; ++f) {
+    const auto c = frame_centroid(clip, f);
+    m.centroid_uv.push_back(pan_uv(c[0], c[1], m.extent_m));
+  }
+  m.loop_mode = "pingpong";
+  m.transitions = find_transitions(clip, o.transitions);
+  m.source_clip = o.source_clip;
+  m.source_sha256 = o.source_sha256;
+}
+
+void AtlasRenderer::render_frame(int frame, RenderScratch& scratch, const FrameTarget& target) const {
+  const auto c = frame_centroid(clip_, frame);
+  renderer_.render(clip_.frame_positions(frame), c[0], c[1], scratch, target);
+}
+
+void AtlasRenderer::render_page(int page, PageImages& out, std::atomic<int>& done, const std::atomic<bool>& stop) const {
+  const atlas::Page& p = manifest_.pages[static_cast<std::size_t>(page)];
+  const int w = p.cols * options_.frame_size_px;
+  const int h = p.rows * options_.frame_size_px;
+  out.color = cv::Mat::zeros(h, w, CV_8UC4);
+  out.normal = cv::Mat(h, w, CV_8UC3, cv::Scalar(255, 128, 128));
+  out.height = cv::Mat::zeros(h, w, CV_16UC1);
+  const int first = p.first_frame;
+  const int count = std::min(p.cols * p.rows, manifest_.frame_count - first);
+  const int threads = std::clamp(options_.threads, 1, std::max(1, count));
+  auto work = [&](int lo, int hi) {
+    RenderScratch scratch;
+    const int fs = options_.frame_size_px;
+    for (int k = lo; k < hi && !stop.load(std::memory_order_relaxed); ++k) {
+      const cv::Rect r((k % p.cols) * fs, (k / p.cols) * fs, fs, fs);
+      render_frame(first + k, scratch, FrameTarget{out.color(r), out.normal(r), out.height(r)});
+      done.fetch_add(1, std::memory_order_relaxed);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) {
+    pool.emplace_back(work, static_cast<int>(static_cast<long long>(count) * t / threads),
+                      static_cast<int>(static_cast<long long>(count) * (t + 1) / threads));
+  }
+  work(0, static_cast<int>(static_cast<long long>(count) / threads));
+  for (std::thread& t : pool) t.join();
+}
+
+namespace {
+
+void write_png(const fs::path& path, const cv::Mat& img, int compression) {
+  bool ok = false;
+  try {
+    ok = cv::imwrite(path.string(), img, {cv::IMWRITE_PNG_COMPRESSION, compression});
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  if (!ok) fail_io(path.string(), "cannot write the page image", "check free space and permissions");
+}
+
+}  // namespace
+
+atlas::Manifest write_atlas(const clip::Clip& clip, const bake::RenderSettings& settings, const AtlasOptions& options,
+                            const fs::path& out_dir, ProgressMode progress_mode) {
+  check_render_inputs(clip, options, options.source_clip);
+  require_writable_parent(fs::absolute(out_dir));
+  const AtlasRenderer renderer(clip, settings, options);
+  StagedPath staged(fs::absolute(out_dir));
+  std::error_code ec;
+  fs::remove_all(staged.temp(), ec);
+  if (!fs::create_directory(staged.temp(), ec)) {
+    fail_io(staged.temp().string(), "cannot create the staging directory: " + ec.message(), "check permissions and free space");
+  }
+  const atlas::Manifest& m = renderer.manifest();
+  Progress progress("render", m.frame_count, progress_mode);
+  std::atomic<int> done{0};
+  std::atomic<bool> stop{false};
+  for (int p = 0; p < static_cast<int>(m.pages.size()); ++p) {
+    PageImages page;
+    // Render on worker threads; this thread reports progress and watches for Ctrl-C.
+    std::thread worker([&] { renderer.render_page(p, page, done, stop); });
+    const int target = std::min(m.frame_count, m.pages[static_cast<std::size_t>(p)].first_frame +
+                                                   atlas::page_capacity(m.pages[static_cast<std::size_t>(p)]));
+    while (done.load() < target && !stop.load()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      progress.update(done.load());
+      if (interrupt_requested()) stop.store(true);
+    }
+    worker.join();
+    if (stop.load() || interrupt_requested()) {
+      throw UserError(ExitCode::kInterrupted, Diagnostic{out_dir.string(), 0, 0, "", "interrupted; no atlas was written",
+                                                         "run the command again"});
+    }
+    const atlas::Page& pg = m.pages[static_cast<std::size_t>(p)];
+    write_png(staged.temp() / pg.color, page.color, options.png_compression);
+    write_png(staged.temp() / pg.normal, page.normal, options.png_compression);
+    write_png(staged.temp() / pg.height, page.height, options.png_compression);
+  }
+  progress.finish();
+  atlas::write_manifest(m, staged.temp());  // last: its presence means the atlas is complete
+  staged.commit();
+  return m;
+}
+
+}  // namespace np::render

@@ -1,0 +1,39 @@
+#pragma once
+/// \file preview.hpp
+/// What a content author looks at before shipping an atlas: a preview video of every frame
+/// (OpenCV VideoWriter, MPEG-4 Part 2 "mp4v" in an .mp4) and a contact sheet PNG of evenly spaced
+/// frames. Both are made from the atlas as written (read back through np_atlas_images), each frame
+/// composited over a drawing of the pan floor at the position its centroid_uv records, so the
+/// preview shows what the player will show: the noodles sliding with their centre of gravity.
+
+#include <filesystem>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "atlas/manifest_images.hpp"
+
+namespace np::render {
+
+struct PreviewResult {
+  std::filesystem::path video;          ///< the video written ("" if none could be)
+  std::string codec;                    ///< "mp4v" or the fallback used ("MJPG")
+  std::filesystem::path contact_sheet;  ///< the PNG written
+  std::string warning;                  ///< one line when the video fell back or failed, else ""
+};
+
+/// Frame `frame` composited over the pan (a frame_size x frame_size BGR image covering the pan's
+/// diameter), placed at its recorded centroid.
+cv::Mat composite_frame(const atlas::LoadedAtlas& atlas, int frame);
+
+/// The contact sheet's path for a preview video: `<dir>/<stem>-contact-sheet.png`.
+std::filesystem::path contact_sheet_path_for(const std::filesystem::path& video);
+
+/// Writes the preview video to `video` (staged and renamed into place) and the contact sheet of
+/// `sheet_frames` evenly spaced frames next to it. If the mp4v codec is missing, falls back to
+/// Motion-JPEG in `<stem>.avi` and says so in `warning`; if no video can be written at all the
+/// contact sheet is still written and `warning` says why. Throws np::UserError (exit 3) if the
+/// contact sheet cannot be written.
+PreviewResult write_preview(const atlas::LoadedAtlas& atlas, const std::filesystem::path& video, int sheet_frames = 12);
+
+}  // namespace np::render

@@ -1,0 +1,7 @@
+np_add_test(np_render_tests
+  SOURCES
+    atlas_writer_test.cpp
+    capsule_raster_test.cpp
+    frame_renderer_test.cpp
+    transitions_test.cpp
+  LIBS np_render np_atlas_images opencv_core)
