@@ -20,11 +20,42 @@ namespace np::food::detail {
 
 namespace {
 
-/// One Gauss-Seidel sweep over the edges in list order (deterministic).
-void relax_sweep(const Model& model, double limit, double omega, std::vector<double>& f) {
+/// Allowed rise over one run for an edge, by axis (0: x, 1: y) and by which end is high
+/// (0: the first cell, so material drops along +axis; 1: the second). In a tilted pan the angle
+/// of repose holds in the world frame: a face dropping downhill may be θ - α steep in the pan
+/// frame, one dropping uphill θ + α (α = the tilt's slope along the edge).
+struct EdgeLimits {
+  double rise[2][2];
+  EdgeLimits(const Model& model, const Force& force, double extra) {
+    const double theta = model.config.spill.angle_of_repose_deg * (std::numbers::pi / 180.0);
+    const double lo = std::numbers::pi / 180.0, hi = 85.0 * std::numbers::pi / 180.0;
+    for (int axis = 0; axis < 2; ++axis) {
+      const double along = force.tilt_rad * (axis == 0 ? force.downhill.x() : force.downhill.y());
+      rise[axis][0] = (std::tan(std::clamp(theta - along, lo, hi)) + extra) * model.cell_size_m;
+      rise[axis][1] = (std::tan(std::clamp(theta + along, lo, hi)) + extra) * model.cell_size_m;
+    }
+  }
+  double of(const Model& model, const std::array<int, 2>& e, double diff) const {
+    const int axis = model.cell_j[e[0]] == model.cell_j[e[1]] ? 0 : 1;
+    return rise[axis][diff > 0.0 ? 0 : 1];
+  }
+};
+
+/// Largest amount by which an edge's rise exceeds its limit (<= 0: nothing is steep).
+double worst_excess(const Model& model, const EdgeLimits& lim, const std::vector<double>& f) {
+  double worst = -1e300;
   for (const auto& e : model.edges) {
     const double diff = f[e[0]] - f[e[1]];
-    const double excess = std::abs(diff) - limit;
+    worst = std::max(worst, std::abs(diff) - lim.of(model, e, diff));
+  }
+  return worst;
+}
+
+/// One Gauss-Seidel sweep over the edges in list order (deterministic).
+void relax_sweep(const Model& model, const EdgeLimits& lim, double omega, std::vector<double>& f) {
+  for (const auto& e : model.edges) {
+    const double diff = f[e[0]] - f[e[1]];
+    const double excess = std::abs(diff) - lim.of(model, e, diff);
     if (excess <= 0.0) continue;
     const double t = 0.5 * omega * excess;  // equal areas: moving t of height moves S t of volume
     if (diff > 0.0) {
@@ -41,27 +72,21 @@ void relax_sweep(const Model& model, double limit, double omega, std::vector<dou
 
 bool collapse_surface(const Model& model, State& state, const Force& force, std::vector<double>& out) {
   const CollapseConfig& cc = model.config.collapse;
-  const double tan_theta = std::tan(model.config.spill.angle_of_repose_deg * (std::numbers::pi / 180.0));
-  const double limit = tan_theta * model.cell_size_m;  // rise allowed over one run
-  const double trigger = (tan_theta + cc.tolerance) * model.cell_size_m;
-  if (force.acts) {  // "when no force acts" (B7): a worked pan keeps its pile
+  if (force.acts && !cc.while_worked) {  // the thesis's "when no force acts" (B7)
     state.collapse_active = false;
     state.collapse_steps = 0;
     return false;
   }
+  const EdgeLimits target(model, force, 0.0), trigger(model, force, cc.tolerance);
   if (!state.collapse_active) {
-    double steepest = 0.0;
-    for (const auto& e : model.edges) steepest = std::max(steepest, std::abs(state.height_m[e[0]] - state.height_m[e[1]]));
-    if (steepest <= trigger) return false;
+    if (worst_excess(model, trigger, state.height_m) <= 0.0) return false;
     state.collapse_active = true;
     state.collapse_steps = 0;
   }
   std::copy(state.height_m.begin(), state.height_m.end(), out.begin());
-  for (int s = 0; s < cc.sweeps_per_step; ++s) relax_sweep(model, limit, cc.relaxation, out);
+  for (int s = 0; s < cc.sweeps_per_step; ++s) relax_sweep(model, target, cc.relaxation, out);
   ++state.collapse_steps;
-  double steepest = 0.0;
-  for (const auto& e : model.edges) steepest = std::max(steepest, std::abs(out[e[0]] - out[e[1]]));
-  if (steepest <= trigger || state.collapse_steps >= cc.max_steps) {
+  if (worst_excess(model, trigger, out) <= 0.0 || state.collapse_steps >= cc.max_steps) {
     state.collapse_active = false;
     state.collapse_steps = 0;
   }

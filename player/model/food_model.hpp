@@ -64,7 +64,7 @@ struct FoodConfig {
   double mass_kg = 0.4;             ///< m in |F_b| = m g sin(tilt) and -m a (SPEC B2), > 0
   double volume_m3 = 8.0e-4;        ///< initial V_c [2.2], > 0
   InitialShape shape = InitialShape::kMound;
-  double mound_radius_m = 0.10;     ///< radius of the initial mound, (0, pan radius]
+  double mound_radius_m = 0.14;     ///< radius of the initial mound (0.14: slope 0.37 < tan θ), (0, pan radius]
   double gravity_m_s2 = 9.81;       ///< |g|, > 0
 };
 
@@ -72,7 +72,7 @@ struct FoodConfig {
 /// dt / reference_dt_s so the food's speed does not depend on the frame rate.
 struct CylinderConfig {
   double t1_m = 0.06;               ///< T_1 [2.5]: semi-major axis a with no wall load, m, > 0
-  double t2_per_m2 = 200.0;         ///< T_2 [2.8]: wall load F_N per m^3 of food at the wall, m/m^3, >= 0
+  double t2_per_m2 = 300.0;         ///< T_2 [2.8]: wall load F_N per m^3 of food at the wall, m/m^3, >= 0
   double t2p_m_per_n = 0.004;       ///< T'_2 [2.11]: height b per newton of |F_b|, m/N, >= 0
   double mu_n = 0.2;                ///< mu [2.11]: static threshold on |F_b| below which nothing moves, N, >= 0
   double mu_kinetic = 0.02;         ///< mu' [2.11]: b reduction per sqrt(V_c), m / m^1.5, >= 0
@@ -108,6 +108,10 @@ struct CollapseConfig {
   int sweeps_per_step = 2;          ///< relaxation sweeps over every edge per frame, in [1, 64]
   double relaxation = 0.5;          ///< fraction of an edge's excess height moved per sweep, (0, 1]
   int max_steps = 600;              ///< a collapse episode ends after this many frames at most, >= 1
+  /// true: piles collapse while the pan is worked too (with θ taken in the world frame of the
+  /// tilted pan), so the food piles against the wall at its angle of repose instead of as a ridge.
+  /// false: the thesis's reading, collapse only when no force acts (|F_b| < μ).
+  bool while_worked = true;
 };
 
 /// Texture sliding (SPEC B8).

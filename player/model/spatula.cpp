@@ -162,20 +162,32 @@ ToolResult tool_surface(const Model& model, State& state, const SpatulaInput& sp
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
-  Box box = grid_box(model, lo, hi);
+  // A frame's sweep is often thinner than a cell, so each cell is sampled on a 4 x 4 sub-grid and
+  // loses the mean of [2.27] over it: the swept fraction of the cell, with no cell skipped.
+  constexpr int kSub = 4;
+  const Eigen::Vector2d pad(0.5 * h, 0.5 * h);
+  Box box = grid_box(model, lo - pad, hi + pad);
   double v_sub_total = 0.0;  // [2.28] V_sub, as a volume (Σ S v_sub)
   for (int j = box.j0; j <= box.j1; ++j) {
     for (int i = box.i0; i <= box.i1; ++i) {
       const int c = model.cell_at(i, j);
       if (c < 0) continue;
-      const Eigen::Vector2d& x = model.position_m[c];
-      if (!hull.inside(x, 1e-15)) continue;
-      double h_low = 0.0, h_high = 0.0;
-      hull.heights(x, h_low, h_high);
-      h_low = std::max(h_low, 0.0);
       const double f = state.height_m[c];
-      if (!(h_low < f) || h_high < h_low) continue;  // (2): the lower intersection is below the surface
-      const double v_sub = swept_removal(f, h_low, h_high);  // [2.27]
+      double sum = 0.0;
+      for (int sy = 0; sy < kSub; ++sy) {
+        for (int sx = 0; sx < kSub; ++sx) {
+          const Eigen::Vector2d x =
+              model.position_m[c] + h * Eigen::Vector2d((sx + 0.5) / kSub - 0.5, (sy + 0.5) / kSub - 0.5);
+          if (!hull.inside(x, 1e-15)) continue;
+          double h_low = 0.0, h_high = 0.0;
+          hull.heights(x, h_low, h_high);
+          h_low = std::max(h_low, 0.0);
+          if (!(h_low < f) || h_high < h_low) continue;  // (2): the lower intersection is below the surface
+          sum += swept_removal(f, h_low, h_high);       // [2.27]
+        }
+      }
+      if (!(sum > 0.0)) continue;
+      const double v_sub = sum / (kSub * kSub);
       delta[c] -= v_sub;
       v_sub_total += model.area_m2[c] * v_sub;
       ++out.cells;
