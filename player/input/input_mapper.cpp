@@ -1,11 +1,32 @@
 #include "player/input/input_mapper.hpp"
 
+#include <cmath>
+
 namespace np::input {
 namespace {
 
 Eigen::Vector3d vec(const InputEvent& e) { return {e.v[0], e.v[1], e.v[2]}; }
 
 }  // namespace
+
+bool is_user_activity(const InputEvent& e, const MapperSettings& settings) {
+  constexpr double kAccelBand = 0.15;
+  constexpr double kRate_rad_s = 0.3;
+  const double g = kStandardGravity_m_s2;
+  switch (e.kind) {
+    case EventKind::kButton:
+    case EventKind::kPointer:
+      return true;
+    case EventKind::kWiiAccel:
+      return std::abs(wiimote_accel_to_pan(vec(e), settings.wiimote).norm() - g) > kAccelBand * g;
+    case EventKind::kPadAccel:
+      return std::abs(sdl_accel_to_pan(vec(e)).norm() - g) > kAccelBand * g;
+    case EventKind::kPadGyro:  // SDL reports calibrated rates; raw MotionPlus counts may carry bias
+      return sdl_gyro_to_pan(vec(e)).norm() > kRate_rad_s;
+    default:
+      return false;
+  }
+}
 
 InputMapper::InputMapper(MapperSettings settings) : settings_(settings), keyboard_(settings.keyboard) {
   wii_.filter = TiltFilter(settings.filter);

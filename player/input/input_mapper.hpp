@@ -42,6 +42,11 @@ struct FrameInput {
   int events = 0;              ///< events consumed this frame
 };
 
+/// True when `e` shows a person handling the controls: a button or pointer event, or a motion
+/// sample that is not a device lying still (accelerometer off 1 g by more than 15 %, or a controller
+/// rotating faster than 0.3 rad/s; uncalibrated MotionPlus rates are not trusted for this). The kiosk uses it to end attract mode.
+bool is_user_activity(const InputEvent& e, const MapperSettings& settings);
+
 class InputMapper {
  public:
   explicit InputMapper(MapperSettings settings = {});

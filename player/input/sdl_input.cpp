@@ -15,7 +15,6 @@ std::optional<Button> button_for_key(SDL_Keycode k) {
     case SDLK_UP: case SDLK_w: return Button::kTiltAway;
     case SDLK_DOWN: case SDLK_s: return Button::kTiltNear;
     case SDLK_SPACE: return Button::kShake;
-    case SDLK_r: return Button::kReset;
     case SDLK_ESCAPE: return Button::kQuit;
     default: return std::nullopt;
   }
@@ -44,8 +43,12 @@ InputEvent source_event(double t_s, EventKind kind) {
 
 }  // namespace
 
-SdlInput::SdlInput(PointerToPan pointer_to_pan, bool use_controllers)
-    : pointer_to_pan_(std::move(pointer_to_pan)), use_controllers_(use_controllers) {}
+SdlInput::SdlInput(PointerToPan pointer_to_pan, bool use_controllers, const std::string& reset_key)
+    : pointer_to_pan_(std::move(pointer_to_pan)),
+      use_controllers_(use_controllers),
+      reset_key_(static_cast<int>(SDL_GetKeyFromName(reset_key.c_str()))) {
+  if (reset_key_ == SDLK_UNKNOWN) reset_key_ = SDLK_r;
+}
 
 SdlInput::~SdlInput() {
   if (controller_ != nullptr) SDL_GameControllerClose(controller_);
@@ -86,7 +89,9 @@ void SdlInput::poll(double now_s, std::vector<InputEvent>& out) {
       case SDL_KEYDOWN:
       case SDL_KEYUP:
         if (ev.key.repeat == 0) {
-          if (const auto b = button_for_key(ev.key.keysym.sym)) out.push_back(button_event(now_s, *b, ev.type == SDL_KEYDOWN));
+          const bool down = ev.type == SDL_KEYDOWN;
+          if (ev.key.keysym.sym == reset_key_) out.push_back(button_event(now_s, Button::kReset, down));
+          else if (const auto b = button_for_key(ev.key.keysym.sym)) out.push_back(button_event(now_s, *b, down));
         }
         break;
       case SDL_MOUSEMOTION:

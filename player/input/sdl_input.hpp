@@ -4,7 +4,7 @@
 /// Thin like every backend: SDL events become InputEvents in SDL's own units (m/s^2, rad/s,
 /// pan coordinates for the mouse); the pure mapping does the rest.
 ///
-/// Keys: arrows / WASD tilt, Space shakes, R resets, Esc quits. Mouse: the spatula follows the
+/// Keys: arrows / WASD tilt, Space shakes, R (configurable) resets, Esc quits. Mouse: the spatula follows the
 /// pointer while the left button is held, the wheel turns it. Controllers: the first one with an
 /// accelerometer is opened (SDL_GameControllerSetSensorEnabled for ACCEL and GYRO); A = spatula,
 /// X = shake, Back/Guide = reset, d-pad tilts. Hot-plug through SDL's device events.
@@ -28,7 +28,8 @@ class SdlInput final : public InputSource {
  public:
   /// Needs SDL initialised with SDL_INIT_EVENTS (and SDL_INIT_GAMECONTROLLER for controllers).
   /// `use_controllers`: open motion controllers (the "controller" backend).
-  explicit SdlInput(PointerToPan pointer_to_pan, bool use_controllers);
+  /// `reset_key`: SDL key name of the reset control ("r", "home", "backspace", ...).
+  SdlInput(PointerToPan pointer_to_pan, bool use_controllers, const std::string& reset_key = "r");
   ~SdlInput() override;
   SdlInput(const SdlInput&) = delete;
   SdlInput& operator=(const SdlInput&) = delete;
@@ -43,6 +44,7 @@ class SdlInput final : public InputSource {
 
   PointerToPan pointer_to_pan_;
   bool use_controllers_;
+  int reset_key_;  ///< SDL_Keycode
   _SDL_GameController* controller_ = nullptr;
   int controller_id_ = -1;
   double yaw_rad_ = 0.0;

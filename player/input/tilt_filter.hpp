@@ -10,6 +10,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <array>
+#include <cstddef>
+
 namespace np::input {
 
 /// Tuning of the filter. Defaults suit a Wii Remote at 100 Hz and an SDL controller at 200+ Hz.
@@ -21,6 +24,10 @@ struct TiltFilterSettings {
   /// The accelerometer is trusted as a gravity sensor only while | |f| - g | < band * g
   /// (during a shake its direction says nothing about tilt).
   double gravity_band = 0.12;
+  /// ... and only once it has read gravity-like for this long (s) after the sample: each sample's
+  /// correction waits this long and is dropped if a non-gravity reading comes in meanwhile, so
+  /// neither the onset of a shake nor its brief passes through 1 g pull the tilt.
+  double gravity_steady_s = 0.1;
   /// Below this rotation rate (rad/s), with the accelerometer reading 1 g, the device is at rest.
   double rest_rate_rad_s = 0.06;
   /// How long (s) the device must rest before the gyro bias is updated.
@@ -64,12 +71,30 @@ class TiltFilter {
 
  private:
   void correct_towards_gravity(const Eigen::Vector3d& up_measured_pan, double fraction);
+  /// Pan-frame rotation (axis * angle) that would bring the estimate's up onto `up_measured_pan`.
+  Eigen::Vector3d tilt_error(const Eigen::Vector3d& up_measured_pan) const;
+  void rotate_by(const Eigen::Vector3d& rotvec_pan);
+  /// Applies the corrections of samples that have stayed unrefuted for gravity_steady_s.
+  void apply_due_corrections(bool with_gyro);
+
+  /// A gravity reading waiting for its correction to become due.
+  struct PendingUp {
+    Eigen::Vector3d up_pan;          ///< measured up, pan frame (accelerometer only: compared when due)
+    Eigen::Vector3d error_rotvec;    ///< with a gyro: the tilt error at sample time (axis * angle, pan frame)
+    double trust;
+    double dt_s;
+    double age_s;
+  };
+  static constexpr std::size_t kMaxPending = 64;
   void return_yaw(double dt_s);
 
   TiltFilterSettings settings_;
   MotionEstimate estimate_;
   Eigen::Vector3d bias_ = Eigen::Vector3d::Zero();
   double rest_s_ = 0.0;
+  std::array<PendingUp, kMaxPending> pending_{};  ///< ring buffer, oldest at pending_head_
+  std::size_t pending_head_ = 0;
+  std::size_t pending_count_ = 0;
   bool initialised_ = false;
 };
 

@@ -20,7 +20,6 @@ std::optional<Button> button_for(unsigned code) {
     case XWII_KEY_DOWN: return Button::kTiltNear;
     case XWII_KEY_A: return Button::kShake;
     case XWII_KEY_B: return Button::kSpatula;
-    case XWII_KEY_HOME: return Button::kReset;
     default: return std::nullopt;
   }
 }
@@ -35,7 +34,16 @@ InputEvent source_event(double t_s, EventKind kind) {
 
 }  // namespace
 
-WiimoteSource::WiimoteSource(WiimoteSourceSettings settings) : settings_(settings) {}
+static unsigned key_code_for(const std::string& name) {
+  if (name == "plus") return XWII_KEY_PLUS;
+  if (name == "minus") return XWII_KEY_MINUS;
+  if (name == "one") return XWII_KEY_ONE;
+  if (name == "two") return XWII_KEY_TWO;
+  return XWII_KEY_HOME;
+}
+
+WiimoteSource::WiimoteSource(WiimoteSourceSettings settings)
+    : settings_(std::move(settings)), reset_code_(key_code_for(settings_.reset_button)) {}
 
 WiimoteSource::~WiimoteSource() {
   if (iface_ != nullptr) xwii_iface_unref(iface_);
@@ -112,7 +120,10 @@ void WiimoteSource::dispatch(double now_s, std::vector<InputEvent>& out) {
         out.push_back(vector_event(t, EventKind::kWiiGyro, a.x, a.y, a.z));
         break;
       case XWII_EVENT_KEY:
-        if (const auto b = button_for(ev.v.key.code); b && ev.v.key.state != 2) {
+        if (ev.v.key.state == 2) break;  // auto-repeat
+        if (ev.v.key.code == reset_code_) {
+          out.push_back(button_event(t, Button::kReset, ev.v.key.state == 1));
+        } else if (const auto b = button_for(ev.v.key.code)) {
           out.push_back(button_event(t, *b, ev.v.key.state == 1));
         }
         break;

@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include "player/input/input_source.hpp"
 
@@ -27,6 +28,7 @@ struct WiimoteSourceSettings {
   std::array<std::int32_t, 3> mp_normalization{0, 0, 0};
   std::int32_t mp_calibration_factor = 0;
   double rescan_s = 2.0;  ///< how often to look for a remote while none is connected
+  std::string reset_button = "home";  ///< the reset control: home, plus, minus, one or two
 };
 
 class WiimoteSource final : public InputSource {
@@ -47,6 +49,7 @@ class WiimoteSource final : public InputSource {
   void dispatch(double now_s, std::vector<InputEvent>& out);
 
   WiimoteSourceSettings settings_;
+  unsigned reset_code_;  ///< xwiimote key code of the reset button
   xwii_monitor* monitor_ = nullptr;
   xwii_iface* iface_ = nullptr;
   bool has_motion_plus_ = false;
