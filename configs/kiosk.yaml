@@ -1,0 +1,65 @@
+# Player (kiosk) configuration. Strict: unknown keys are errors naming file:line:column.
+# The app sections (atlas, display, input, kiosk, view) belong to player-app; the `model:`
+# section below belongs to player-model (docs/player-model.md documents every key).
+
+# --- model: the solid-group heightfield model (SPEC B) and noodle clock (SPEC C2-C4) ---
+model:
+  surface: half_elliptic_cylinder   # or half_ellipsoid (SPEC B3 / B4)
+  seed: 1                           # particles and video-texture transitions
+  reference_dt_s: 0.016666666666666666  # the per-frame constants below are per 1/60 s
+  pan:
+    radius_m: 0.1625                # thesis: 32.5 cm pan
+    wall_height_m: 0.064            # thesis: 6.4 cm wall (spill boundary A/B)
+    grid_points_across: 21          # 21 -> the thesis's 317 cells
+    wall_band_m: 0.017              # N_side [2.9]: cells this close to the wall
+    container_stiffness_n_per_m: 0.0  # F_c: 0 for a flat floor
+  food:
+    mass_kg: 0.4
+    volume_m3: 8.0e-4
+    shape: mound                    # or flat
+    mound_radius_m: 0.14
+    gravity_m_s2: 9.81
+  cylinder:                         # SPEC B3 [2.3]-[2.14]
+    t1_m: 0.06                      # T_1
+    t2_per_m2: 300.0                # T_2
+    t2p_m_per_n: 0.004              # T'_2
+    mu_n: 0.2                       # mu (static threshold, also for B4 and B7)
+    mu_kinetic: 0.02                # mu'
+    nu_m: 0.05                      # nu
+  ellipsoid:                        # SPEC B4 [2.15]-[2.18]
+    t1p: 1.5                        # T'_1
+    t2p: 0.15                       # T'_2
+    mu_kinetic_n: 0.1               # mu'
+    upsilon_m: 0.05                 # upsilon'
+  spill:                            # SPEC B6
+    angle_of_repose_deg: 35.0       # theta
+    particle_volume_m3: 2.0e-6
+    max_free_particles: 1024
+    free_particle_lifetime_s: 2.0
+    spill_speed_m_s: 0.3
+    existence_particles: 600
+    existence_reference_height_m: 0.03
+  collapse:                         # SPEC B7
+    tolerance: 0.02
+    sweeps_per_step: 2
+    relaxation: 0.5
+    max_steps: 600
+    while_worked: true
+  texture:                          # SPEC B8 [2.21]-[2.25]
+    lambda: 0.8
+    gain_per_m: 20.0
+    max_offset_m: 0.08
+  spatula:                          # SPEC B9 [2.26]-[2.31]
+    width_m: 0.08                   # d = c
+    height_m: 0.06
+    t3_s: 0.15                      # T_3
+    front_height_m: 0.015           # b
+    front_min_m: 0.02
+    min_speed_m_s: 0.01
+  clock:                            # SPEC C2-C4 [3.9][3.10]
+    tau_m3_per_s: 2.0e-4            # tau
+    span_m3_per_s: 1.0e-3
+    rest_rate: 0.3
+    worked_rate: 1.5
+    smoothing_s: 0.25
+    transition_probability: 0.3
