@@ -145,8 +145,9 @@ struct FrameBuffers {
 
 /// The hidden test hook NP_TEST_INTERRUPT_AFTER_FRAMES=N: behave as if SIGINT arrived once the
 /// clip holds N frames (tests of interrupt and resume without racing a real signal).
-std::int64_t test_interrupt_after_frames() {
-  const char* v = std::getenv("NP_TEST_INTERRUPT_AFTER_FRAMES");
+/// NP_TEST_ABORT_AFTER_FRAMES=N dies on the spot (exit 137, no cleanup) like a SIGKILL would.
+std::int64_t test_hook(const char* name) {
+  const char* v = std::getenv(name);
   return v == nullptr ? -1 : std::atoll(v);
 }
 
@@ -223,7 +224,8 @@ int run_simulate(const SimulateArgs& args, const CommonOptions& common) {
 
   Progress progress("simulate", frames_total, common.progress_mode());
   progress.update(writer->frame_count());
-  const std::int64_t hook = test_interrupt_after_frames();
+  const std::int64_t hook = test_hook("NP_TEST_INTERRUPT_AFTER_FRAMES");
+  const std::int64_t abort_hook = test_hook("NP_TEST_ABORT_AFTER_FRAMES");
   const double every_s = scene.output.checkpoint_every_s;
   sim::State frame_start = state;  // the state at the last frame boundary (what an interrupt saves)
   bool interrupted = false;
@@ -248,6 +250,7 @@ int run_simulate(const SimulateArgs& args, const CommonOptions& common) {
     }
     progress.update(writer->frame_count());
     if (hook >= 0 && writer->frame_count() >= hook) request_interrupt();
+    if (abort_hook >= 0 && writer->frame_count() >= abort_hook) std::_Exit(137);
     interrupted = interrupt_requested();
   }
 

@@ -1,2 +1,8 @@
 # End-to-end tests: run the built CLIs as child processes (tests/support/run_command.hpp) and
 # check exit codes, one-line errors and the files they write.
+
+# bake simulate / bake validate (bake-io)
+np_add_test(np_e2e_simulate_tests
+  SOURCES simulate_cli_test.cpp
+  LIBS np_clip hdf5::hdf5 nlohmann_json::nlohmann_json)
+add_dependencies(np_e2e_simulate_tests bake)

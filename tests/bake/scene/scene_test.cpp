@@ -292,3 +292,9 @@ TEST_CASE("paper.yaml is the thesis scene") {
   REQUIRE(m.tools.size() == 2);
   for (const auto& t : m.tools) REQUIRE(t.path == np::sim::PathKind::kRandomWalk);
 }
+
+TEST_CASE("a key written twice is an error at the repetition") {
+  const np::Diagnostic d = single_error("noodles:\n  count: 5\n  mass_kg: 0.001\n  count: 7\n");
+  require_at(d, 4, 3, "noodles.count");
+  REQUIRE(contains(d.message, "written twice (first at line 2)"));
+}

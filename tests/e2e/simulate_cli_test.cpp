@@ -1,0 +1,317 @@
+// End-to-end: `bake validate` and `bake simulate` as a user runs them, through the real binary.
+// Tiny scenes keep each case well under a few seconds.
+#include <catch2/catch.hpp>
+#include <hdf5.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "atlas/diagnostics.hpp"
+#include "bake/clip/clip_io.hpp"
+#include "tests/support/run_command.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using np::test::run_command;
+
+std::string bake() { return (np::test::binary_dir() / "bake/cli/bake").string(); }
+
+/// 4 noodles x 5 masses, a circling chopstick, 1 s at 28 fps (28 frames), checkpoints every 0.2 s.
+std::string tiny_scene(const std::string& extra_noodles = "") {
+  return "scene: {name: tiny, seed: 11, duration_s: 1.0, fps: 28}\n"
+         "pan: {radius_m: 0.08, wall_height_m: 0.04}\n"
+         "noodles:\n"
+         "  count: 4\n"
+         "  masses_per_noodle: 5\n"
+         "  length_m: 0.06\n"
+         "  diameter_m: 0.002\n"
+         "  mass_kg: 0.0003\n" +
+         extra_noodles +
+         "tools:\n"
+         "  - {radius_m: 0.004, height_m: 0.05, path: {kind: circle, radius_m: 0.03, period_s: 1.0}}\n"
+         "solver: {integrator: xpbd, dt_s: 0.008928571428571428, substeps: 2}\n"
+         "output: {checkpoint_every_s: 0.2}\n";
+}
+
+/// Every dataset of an HDF5 file as raw bytes in its file type, by path; plus every root attribute.
+std::map<std::string, std::string> dump_datasets(const fs::path& path) {
+  std::map<std::string, std::string> out;
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  struct Ctx {
+    hid_t file;
+    std::map<std::string, std::string>* out;
+  } ctx{f, &out};
+  H5Ovisit(
+      f, H5_INDEX_NAME, H5_ITER_INC,
+      [](hid_t, const char* name, const H5O_info_t* info, void* p) -> herr_t {
+        auto* c = static_cast<Ctx*>(p);
+        if (info->type != H5O_TYPE_DATASET) return 0;
+        const hid_t ds = H5Dopen2(c->file, name, H5P_DEFAULT);
+        const hid_t t = H5Dget_type(ds);
+        const hid_t sp = H5Dget_space(ds);
+        const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(sp));
+        std::string bytes(n * H5Tget_size(t), '\0');
+        if (n > 0) H5Dread(ds, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
+        (*c->out)[name] = bytes;
+        H5Sclose(sp);
+        H5Tclose(t);
+        H5Dclose(ds);
+        return 0;
+      },
+      &ctx);
+  H5Fclose(f);
+  return out;
+}
+
+std::vector<std::string> lines(const std::string& s) {
+  std::vector<std::string> v;
+  std::istringstream in(s);
+  for (std::string l; std::getline(in, l);) v.push_back(l);
+  return v;
+}
+
+void require_same_datasets(const fs::path& a, const fs::path& b) {
+  const auto da = dump_datasets(a);
+  const auto db = dump_datasets(b);
+  REQUIRE(da.size() == db.size());
+  REQUIRE(da.size() > 10);
+  for (const auto& [name, bytes] : da) {
+    INFO(name);
+    REQUIRE(db.count(name) == 1);
+    REQUIRE(bytes == db.at(name));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("bake validate: a good scene prints one summary line, exit 0") {
+  np::test::TempDir dir("e2e-validate");
+  const auto scene = dir.write("s.yaml", tiny_scene());
+  const auto r = run_command({bake(), "validate", scene.string()});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  REQUIRE(lines(r.out).size() == 1);
+  REQUIRE(r.out.find("4 noodles x 5 masses") != std::string::npos);
+  REQUIRE(r.out.find("28 frames") != std::string::npos);
+}
+
+TEST_CASE("bake validate: each problem is one line with file:line:column, exit 2") {
+  np::test::TempDir dir("e2e-validate");
+  const auto scene = dir.write("s.yaml", tiny_scene("  lenght_m: 0.1\n  damping: -1\n"));
+  const auto r = run_command({bake(), "validate", scene.string()});
+  REQUIRE(r.exit_code == 2);
+  const auto err = lines(r.err);
+  REQUIRE(err.size() == 2);  // the negative damping, the typo
+  bool typo = false;
+  for (const std::string& l : err) {
+    INFO(l);
+    REQUIRE(l.rfind("bake: " + scene.string() + ":", 0) == 0);
+    if (l.find(":9:3: error: noodles.lenght_m: unknown key (fix: did you mean 'length_m'?)") != std::string::npos) {
+      typo = true;
+    }
+  }
+  REQUIRE(typo);
+}
+
+TEST_CASE("bake validate: a missing scene file and malformed YAML are exit 2") {
+  np::test::TempDir dir("e2e-validate");
+  auto r = run_command({bake(), "validate", (dir / "nope.yaml").string()});
+  REQUIRE(r.exit_code == 2);
+  REQUIRE(r.err.find("nope.yaml: error: cannot open the file") != std::string::npos);
+  const auto bad = dir.write("bad.yaml", "scene:\n  name: [x\n");
+  r = run_command({bake(), "validate", bad.string()});
+  REQUIRE(r.exit_code == 2);
+  REQUIRE(r.err.find("bad.yaml:") != std::string::npos);
+  REQUIRE(r.err.find("YAML syntax error") != std::string::npos);
+  REQUIRE(lines(r.err).size() == 1);
+}
+
+TEST_CASE("bake simulate: a bad scene is exit 2 and writes nothing") {
+  np::test::TempDir dir("e2e-sim");
+  const auto scene = dir.write("s.yaml", tiny_scene("  damping: 0.1\n  bend_stiffness: -1\n"));
+  const auto r = run_command({bake(), "simulate", scene.string(), "-o", (dir / "c.h5").string()});
+  REQUIRE(r.exit_code == 2);
+  REQUIRE(r.err.find("noodles.bend_stiffness: value -1 is out of range") != std::string::npos);
+  REQUIRE(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()) == 1);
+}
+
+TEST_CASE("bake simulate: an unwritable output directory is exit 3 before any work") {
+  np::test::TempDir dir("e2e-sim");
+  const auto scene = dir.write("s.yaml", tiny_scene());
+  const auto r = run_command({bake(), "simulate", scene.string(), "-o", (dir / "missing/c.h5").string()});
+  REQUIRE(r.exit_code == 3);
+  REQUIRE(r.err.find("does not exist") != std::string::npos);
+  REQUIRE(lines(r.err).size() == 1);
+}
+
+TEST_CASE("bake simulate: writes a complete clip and its XDMF sidecar") {
+  np::test::TempDir dir("e2e-sim");
+  const auto scene = dir.write("s.yaml", tiny_scene());
+  const auto r = run_command({bake(), "simulate", scene.string(), "-o", (dir / "c.h5").string(), "--progress", "none"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  REQUIRE(fs::exists(dir / "c.xmf"));
+  REQUIRE_FALSE(fs::exists(dir / ".c.h5.partial"));
+  const np::clip::Clip c = np::clip::read_clip((dir / "c.h5").string());
+  REQUIRE(c.frame_count() == 28);
+  REQUIRE(c.mass_count() == 20);
+  REQUIRE(c.strand_count() == 4);
+  REQUIRE(c.tool_count() == 1);
+  REQUIRE(c.fps == 28.0);
+  REQUIRE(c.pan_radius_m == 0.08);
+  REQUIRE(c.tool_radius_m == 0.004);
+  REQUIRE(c.seed == 11);
+  REQUIRE(c.time_s[0] == 0.0);
+  REQUIRE(c.time_s[27] == Approx(27.0 / 28.0));
+  std::ifstream in(dir / "s.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  REQUIRE(c.scene_yaml == text);
+  // Physical sanity: nothing below the floor or outside the wall, in any frame.
+  for (std::size_t i = 0; i < c.positions.size(); i += 3) {
+    REQUIRE(c.positions[i + 2] >= 0.0f);
+    REQUIRE(std::hypot(c.positions[i], c.positions[i + 1]) <= 0.08f + 1e-6f);
+  }
+  // The centroid is the mean of the masses (to float precision).
+  double cz = 0.0;
+  for (int p = 0; p < 20; ++p) cz += c.frame_positions(27)[p * 3 + 2];
+  REQUIRE(c.centroid[27 * 3 + 2] == Approx(cz / 20.0).margin(1e-6));
+  // The sidecar references the final file name and 28 frames.
+  std::ifstream xin(dir / "c.xmf");
+  const std::string xmf((std::istreambuf_iterator<char>(xin)), std::istreambuf_iterator<char>());
+  REQUIRE(xmf.find("c.h5:/frames/by_index/000027") != std::string::npos);
+  REQUIRE(xmf.find("000028") == std::string::npos);
+}
+
+TEST_CASE("bake simulate: h5dump and h5py read the clip with no project code") {
+  np::test::TempDir dir("e2e-sim");
+  const auto scene = dir.write("s.yaml", tiny_scene());
+  REQUIRE(run_command({bake(), "simulate", scene.string(), "-o", (dir / "c.h5").string(), "-q"}).exit_code == 0);
+  if (fs::exists("/usr/bin/h5dump")) {
+    auto r = run_command({"/usr/bin/h5dump", "-a", "/format", (dir / "c.h5").string()});
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.out.find("\"noodlepan-clip\"") != std::string::npos);
+    r = run_command({"/usr/bin/h5dump", "-d", "/topology/strand_offsets", (dir / "c.h5").string()});
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.out.find("0, 5, 10, 15, 20") != std::string::npos);
+  }
+  const auto py = run_command({"/usr/bin/python3", "-c",
+                               "import sys, h5py\n"
+                               "f = h5py.File(sys.argv[1], 'r')\n"
+                               "print(f.attrs['format'], f['frames/positions'].shape, f['frames/by_index/000003'].shape)\n",
+                               (dir / "c.h5").string()});
+  if (py.exit_code == 0) {
+    REQUIRE(py.out == "noodlepan-clip (28, 20, 3) (20, 3)\n");
+  } else {
+    WARN("python3 h5py not available: " << py.err);
+  }
+}
+
+TEST_CASE("bake simulate: --threads 1 and --threads 2 give identical datasets") {
+  np::test::TempDir dir("e2e-sim");
+  const auto scene = dir.write("s.yaml", tiny_scene());
+  REQUIRE(run_command({bake(), "simulate", scene.string(), "-o", (dir / "a.h5").string(), "-q", "--threads", "1"})
+              .exit_code == 0);
+  REQUIRE(run_command({bake(), "simulate", scene.string(), "-o", (dir / "b.h5").string(), "-q", "--threads", "2"})
+              .exit_code == 0);
+  require_same_datasets(dir / "a.h5", dir / "b.h5");
+}
+
+TEST_CASE("bake simulate: interrupted (exit 130, checkpoint) then --resume equals an uninterrupted bake") {
+  np::test::TempDir dir("e2e-sim");
+  const auto scene = dir.write("s.yaml", tiny_scene());
+  REQUIRE(run_command({bake(), "simulate", scene.string(), "-o", (dir / "full.h5").string(), "-q"}).exit_code == 0);
+
+  const auto out = (dir / "c.h5").string();
+  auto r = run_command({bake(), "simulate", scene.string(), "-o", out, "-q"}, 60.0,
+                       {"NP_TEST_INTERRUPT_AFTER_FRAMES=11"});
+  REQUIRE(r.exit_code == 130);
+  REQUIRE(r.err.find("--resume") != std::string::npos);
+  REQUIRE_FALSE(fs::exists(out));  // nothing that looks complete
+  REQUIRE(fs::exists(dir / ".c.h5.partial"));
+  {
+    // The partial file holds a checkpoint at frame 11 and is refused by readers.
+    const hid_t f = H5Fopen((dir / ".c.h5.partial").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    const hid_t g = H5Gopen2(f, "/checkpoint", H5P_DEFAULT);
+    std::int64_t frames = -1;
+    const hid_t a = H5Aopen(g, "frame_count", H5P_DEFAULT);
+    H5Aread(a, H5T_NATIVE_INT64, &frames);
+    H5Aclose(a);
+    H5Gclose(g);
+    H5Fclose(f);
+    REQUIRE(frames == 11);
+    REQUIRE_THROWS_AS(np::clip::read_clip((dir / ".c.h5.partial").string()), np::UserError);
+  }
+  r = run_command({bake(), "simulate", scene.string(), "-o", out, "-q", "--resume"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  REQUIRE_FALSE(fs::exists(dir / ".c.h5.partial"));
+  require_same_datasets(dir / "full.h5", out);
+}
+
+TEST_CASE("bake simulate: a bake killed without warning resumes from its last periodic checkpoint") {
+  np::test::TempDir dir("e2e-sim");
+  const auto scene = dir.write("s.yaml", tiny_scene());
+  REQUIRE(run_command({bake(), "simulate", scene.string(), "-o", (dir / "full.h5").string(), "-q"}).exit_code == 0);
+  const auto out = (dir / "c.h5").string();
+  // Dies like SIGKILL after 16 frames: the last checkpoint (every 0.2 s) was at frame 15.
+  auto r = run_command({bake(), "simulate", scene.string(), "-o", out, "-q"}, 60.0, {"NP_TEST_ABORT_AFTER_FRAMES=16"});
+  REQUIRE(r.exit_code == 137);
+  REQUIRE_FALSE(fs::exists(out));
+  r = run_command({bake(), "simulate", scene.string(), "-o", out, "-q", "--resume"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  require_same_datasets(dir / "full.h5", out);
+}
+
+TEST_CASE("bake simulate: --resume refuses a changed scene with exit 2") {
+  np::test::TempDir dir("e2e-sim");
+  const auto scene = dir.write("s.yaml", tiny_scene());
+  const auto out = (dir / "c.h5").string();
+  REQUIRE(run_command({bake(), "simulate", scene.string(), "-o", out, "-q"}, 60.0, {"NP_TEST_INTERRUPT_AFTER_FRAMES=5"})
+              .exit_code == 130);
+  dir.write("s.yaml", tiny_scene("  damping: 0.05\n"));
+  const auto r = run_command({bake(), "simulate", scene.string(), "-o", out, "-q", "--resume"});
+  REQUIRE(r.exit_code == 2);
+  REQUIRE(r.err.find("differs from the one the partial clip") != std::string::npos);
+  REQUIRE(fs::exists(dir / ".c.h5.partial"));  // kept: the user may restore the scene
+}
+
+TEST_CASE("bake simulate: a blow-up is exit 1 naming dt and a stable dt, and leaves no clip") {
+  np::test::TempDir dir("e2e-sim");
+  std::string s = tiny_scene("  stretch_stiffness: 2000\n  bend_stiffness: 50\n  damping: 0.0\n");
+  s.replace(s.find("integrator: xpbd"), 16, "integrator: explicit_euler");
+  const auto scene = dir.write("s.yaml", s);
+  const auto r = run_command({bake(), "simulate", scene.string(), "-o", (dir / "c.h5").string(), "-q"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 1);
+  REQUIRE(lines(r.err).size() == 1);
+  REQUIRE(r.err.find("solver.dt_s: the simulation blew up") != std::string::npos);
+  REQUIRE(r.err.find("dt_s <= ") != std::string::npos);
+  REQUIRE(r.err.find("s.yaml:14:") != std::string::npos);  // the line of solver.dt_s
+  REQUIRE_FALSE(fs::exists(dir / "c.h5"));
+  REQUIRE_FALSE(fs::exists(dir / ".c.h5.partial"));
+}
+
+TEST_CASE("bake simulate: JSON-lines progress on a pipe, ending with a done event") {
+  np::test::TempDir dir("e2e-sim");
+  const auto scene = dir.write("s.yaml", tiny_scene());
+  const auto r = run_command({bake(), "simulate", scene.string(), "-o", (dir / "c.h5").string()});
+  REQUIRE(r.exit_code == 0);
+  const auto out = lines(r.out);
+  REQUIRE(out.size() >= 2);
+  for (const std::string& l : out) REQUIRE_NOTHROW(nlohmann::json::parse(l));
+  const nlohmann::json last = nlohmann::json::parse(out.back());
+  REQUIRE(last["event"] == "done");
+  REQUIRE(last["frames"] == 28);
+  bool progress = false;
+  for (const std::string& l : out) progress = progress || nlohmann::json::parse(l)["event"] == "progress";
+  REQUIRE(progress);
+}
