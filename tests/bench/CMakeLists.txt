@@ -8,3 +8,9 @@ function(np_add_bench name)
 endfunction()
 
 # Each engineer adds their benchmark below, guarded so the tree builds while others land.
+if(TARGET np_sim)
+  np_add_bench(bench_sim SOURCES bench_sim.cpp LIBS np_sim)
+endif()
+if(TARGET np_player_model)
+  np_add_bench(bench_player_model SOURCES bench_player_model.cpp LIBS np_player_model)
+endif()

@@ -1,0 +1,40 @@
+// Segment boxes for the broad phase and the dispatch between its two variants.
+#include <algorithm>
+#include <cmath>
+
+#include "bake/sim/step_phases.hpp"
+
+namespace np::sim {
+
+void compute_aabbs(const Model& m, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v,
+                   double dt_s, double pad, Scratch::Impl& w) {
+  const double gravity_share = m.gravity.norm() * dt_s * dt_s;
+  w.pool.run(m.segments, [&](int, std::int64_t b, std::int64_t e) {
+    for (auto g = b; g < e; ++g) {
+      const Eigen::Index i = m.seg_mass[uz(g)];
+      double grow = pad;
+      if (v != nullptr) {
+        // Twice the distance the faster mass travels this step: room for the contact response
+        // and tools to speed it up within the step.
+        const double speed = std::max(v->col(i).norm(), v->col(i + 1).norm());
+        grow += 2.0 * speed * dt_s + gravity_share;
+      }
+      Aabb& box = w.aabb[uz(g)];
+      for (int k = 0; k < 3; ++k) {
+        const double p = x(k, i);
+        const double q = x(k, i + 1);
+        box.lo[uz(k)] = std::min(p, q) - grow;
+        box.hi[uz(k)] = std::max(p, q) + grow;
+      }
+    }
+  }, 512);
+}
+
+void find_pairs(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>& out) {
+  if (m.spec.contact.broadphase == Broadphase::kBrute)
+    broadphase_brute(m, w, out);
+  else
+    broadphase_grid(m, w, out);
+}
+
+}  // namespace np::sim

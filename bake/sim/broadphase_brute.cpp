@@ -1,0 +1,27 @@
+// Brute-force broad phase: every pair of segments, as the thesis does ("all pairs", SPEC A4).
+// The reference the grid must match exactly.
+#include "bake/sim/step_phases.hpp"
+
+namespace np::sim {
+
+void broadphase_brute(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>& out) {
+  const auto G = static_cast<std::int32_t>(m.segments);
+  for (auto& wb : w.workers) wb.pairs.clear();
+  w.pool.run(G, [&](int worker, std::int64_t b, std::int64_t e) {
+    auto& list = w.workers[uz(worker)].pairs;
+    for (auto a = static_cast<std::int32_t>(b); a < e; ++a) {
+      const Aabb& A = w.aabb[uz(a)];
+      for (std::int32_t c = a + 1; c < G; ++c) {
+        const Aabb& B = w.aabb[uz(c)];
+        const bool overlap = A.lo[0] <= B.hi[0] && B.lo[0] <= A.hi[0] && A.lo[1] <= B.hi[1] &&
+                             B.lo[1] <= A.hi[1] && A.lo[2] <= B.hi[2] && B.lo[2] <= A.hi[2];
+        if (overlap && !segments_adjacent(m, a, c)) list.push_back({a, c});
+      }
+    }
+  }, 64);
+  // Workers own ascending ranges of a, so concatenating in worker order keeps (a, b) sorted.
+  out.clear();
+  for (auto& wb : w.workers) out.insert(out.end(), wb.pairs.begin(), wb.pairs.end());
+}
+
+}  // namespace np::sim

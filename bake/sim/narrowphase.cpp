@@ -1,0 +1,100 @@
+// Narrow phase: closest points (Lumelsky) of the step's candidate pairs and of segments near a
+// tool, at the substep's start and at the predicted positions. Contacts are kept when they can
+// touch during this substep: already within D, or closer than D plus how far their masses move.
+// Normals come from the substep's start, so a contact holds even when the predicted positions
+// have already passed through each other (a speculative contact: no tunnelling).
+#include <algorithm>
+
+#include "bake/sim/segment_distance.hpp"
+#include "bake/sim/step_phases.hpp"
+
+namespace np::sim {
+namespace {
+
+inline double travel(const Scratch::Impl& w, const State& st, Eigen::Index i) {
+  return std::max((st.x.col(i) - w.x_prev.col(i)).norm(), (st.x.col(i + 1) - w.x_prev.col(i + 1)).norm());
+}
+
+inline Eigen::Vector3d lerp(const Eigen::Matrix3Xd& x, Eigen::Index i, double s) {
+  return (1.0 - s) * x.col(i) + s * x.col(i + 1);
+}
+
+inline Eigen::Vector3d safe_normal(const Eigen::Vector3d& delta, double dist, const Eigen::Vector3d& fallback) {
+  if (dist > 1e-12) return delta / dist;
+  const double f = fallback.norm();
+  return f > 1e-12 ? Eigen::Vector3d(fallback / f) : Eigen::Vector3d::UnitZ();
+}
+
+}  // namespace
+
+void narrow_phase(const Model& m, const State& st, Scratch::Impl& w) {
+  const double D = m.contact_distance_m;
+  const bool thesis = m.spec.contact.model == ContactModel::kThesis;
+  for (auto& wb : w.workers) wb.contacts.clear();
+  w.pool.run(static_cast<std::int64_t>(w.pairs.size()), [&](int worker, std::int64_t b, std::int64_t e) {
+    auto& list = w.workers[uz(worker)].contacts;
+    for (auto k = b; k < e; ++k) {
+      const SegmentPair pr = w.pairs[uz(k)];
+      const Eigen::Index ia = m.seg_mass[uz(pr.a)];
+      const Eigen::Index ib = m.seg_mass[uz(pr.b)];
+      const SegmentClosest c0 = closest_points(w.x_prev.col(ia), w.x_prev.col(ia + 1), w.x_prev.col(ib),
+                                               w.x_prev.col(ib + 1));
+      const double slack = travel(w, st, ia) + travel(w, st, ib) + 0.1 * D;
+      if (c0.distance >= D + slack) continue;
+      const SegmentClosest c1 = closest_points(st.x.col(ia), st.x.col(ia + 1), st.x.col(ib), st.x.col(ib + 1));
+      if (thesis && c1.distance > D) continue;  // [3.5] needs d(t+dt) <= D
+      Contact c;
+      c.a = pr.a;
+      c.b = pr.b;
+      c.s = c0.s;
+      c.t = c0.t;
+      c.n = safe_normal(c0.delta, c0.distance, c1.delta);
+      c.d0 = c0.distance;
+      c.d1 = c1.distance;
+      c.vn_pre = c.n.dot(lerp(st.v, ia, c.s) - lerp(st.v, ib, c.t));
+      list.push_back(c);
+    }
+  }, 512);
+
+  // Tools: vertical axis segments (foot at z = 0) against every segment, by a box test.
+  for (auto& wb : w.workers) wb.tool_contacts.clear();
+  if (m.tools == 0) return;
+  w.pool.run(m.segments, [&](int worker, std::int64_t b, std::int64_t e) {
+    auto& list = w.workers[uz(worker)].tool_contacts;
+    for (auto g = b; g < e; ++g) {
+      const Eigen::Index i = m.seg_mass[uz(g)];
+      for (int k = 0; k < m.tools; ++k) {
+        const ToolSpec& ts = m.spec.tools[uz(k)];
+        const double reach = ts.radius_m + 0.5 * D;
+        const Eigen::Vector3d t0 = w.tool_prev.col(k);
+        const Eigen::Vector3d t1 = st.tool.col(k);
+        const double slack = travel(w, st, i) + (t1 - t0).norm() + 0.1 * D;
+        // Cheap reject in xy and z before the closest points.
+        const double zlo = std::min(w.x_prev(2, i), w.x_prev(2, i + 1));
+        if (zlo > ts.height_m + reach + slack) continue;
+        const Eigen::Vector2d mid = 0.5 * (w.x_prev.col(i) + w.x_prev.col(i + 1)).head<2>();
+        const double half = 0.5 * (w.x_prev.col(i + 1) - w.x_prev.col(i)).head<2>().norm();
+        if ((mid - t0.head<2>()).norm() > half + reach + slack) continue;
+        const Eigen::Vector3d top0 = t0 + Eigen::Vector3d(0, 0, ts.height_m);
+        const SegmentClosest c0 = closest_points(w.x_prev.col(i), w.x_prev.col(i + 1), t0, top0);
+        if (c0.distance >= reach + slack) continue;
+        const Eigen::Vector3d top1 = t1 + Eigen::Vector3d(0, 0, ts.height_m);
+        const SegmentClosest c1 = closest_points(st.x.col(i), st.x.col(i + 1), t1, top1);
+        if (thesis && c1.distance > reach) continue;
+        ToolContact c;
+        c.seg = static_cast<std::int32_t>(g);
+        c.tool = k;
+        c.s = c0.s;
+        c.t = c0.t;
+        c.n = safe_normal(c0.delta, c0.distance, c1.delta);
+        c.d0 = c0.distance;
+        c.d1 = c1.distance;
+        const Eigen::Vector3d vt = (t1 - t0) / m.h_s;
+        c.vn_pre = c.n.dot(lerp(st.v, i, c.s) - vt);
+        list.push_back(c);
+      }
+    }
+  }, 512);
+}
+
+}  // namespace np::sim

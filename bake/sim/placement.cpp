@@ -1,0 +1,142 @@
+// initial_state: noodles dropped into the pan without initial overlap (SPEC A1, A5).
+//
+// Noodles lie flat in horizontal layers above the floor. Within a layer, each noodle is a
+// random wavy polyline at a random place and heading; a 2-D occupancy grid of cell edge 2.5 D
+// rejects placements closer than about 1.25 D to a noodle already in the layer (samples every
+// cell/2 along each segment, 3 x 3 neighbourhood). Layers are at least 1.5 D apart, so no two
+// noodles start in contact. When a noodle finds no room in the current layer, a new one opens.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "bake/sim/model_data.hpp"
+#include "bake/sim/rng.hpp"
+#include "bake/sim/step_phases.hpp"
+
+namespace np::sim {
+namespace {
+
+constexpr int kAttemptsPerLayer = 24;
+
+struct LayerGrid {
+  double cell = 0.0;
+  double origin = 0.0;
+  int n = 0;
+  std::vector<std::uint8_t> occupied;
+
+  int index(double x, double y) const {
+    const int i = std::clamp(static_cast<int>(std::floor((x - origin) / cell)), 0, n - 1);
+    const int j = std::clamp(static_cast<int>(std::floor((y - origin) / cell)), 0, n - 1);
+    return j * n + i;
+  }
+  bool free_around(int idx) const {
+    const int i = idx % n;
+    const int j = idx / n;
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di) {
+        const int ii = i + di;
+        const int jj = j + dj;
+        if (ii < 0 || jj < 0 || ii >= n || jj >= n) continue;
+        if (occupied[uz(jj * n + ii)]) return false;
+      }
+    return true;
+  }
+};
+
+// A flat wavy noodle shape centred on its centroid: heading wanders by curl per unit length.
+void make_shape(const Model& m, Rng& rng, std::vector<Eigen::Vector2d>& pts) {
+  const int n = m.spec.noodles.masses_per_noodle;
+  const double l0 = m.rest_length_m.empty() ? 0.0 : m.rest_length_m[0];
+  const double turn = m.spec.placement.curl * 2.0 * std::sqrt(1.0 / std::max(n - 1, 1));
+  double heading = rng.uniform(0.0, 2.0 * std::numbers::pi);
+  pts.assign(uz(n), Eigen::Vector2d::Zero());
+  for (int k = 1; k < n; ++k) {
+    heading += turn * rng.uniform(-1.0, 1.0);
+    pts[uz(k)] = pts[uz(k - 1)] + l0 * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+  }
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (const auto& p : pts) c += p;
+  c /= static_cast<double>(n);
+  for (auto& p : pts) p -= c;
+}
+
+}  // namespace
+
+State initial_state(const Model& m) {
+  State st;
+  st.x.resize(3, m.masses);
+  st.v = Eigen::Matrix3Xd::Zero(3, m.masses);
+  st.tool = Eigen::Matrix3Xd::Zero(3, m.tools);
+  st.tool_aux = Eigen::Matrix3Xd::Zero(3, m.tools);
+  st.step = 0;
+  Rng::seed(st.rng, m.spec.seed);
+  Rng rng(st.rng);
+
+  const double D = m.contact_distance_m;
+  const double r = m.noodle_radius_m;
+  const double R = m.spec.pan.radius_m - r;
+  const double spread = std::clamp(m.spec.placement.radius_fraction, 1e-3, 1.0) * R;
+  const double spacing = std::max(m.spec.placement.layer_spacing_m, 1.5 * D);
+  const int n = m.spec.noodles.masses_per_noodle;
+
+  LayerGrid grid;
+  grid.cell = 2.5 * D;
+  grid.origin = -m.spec.pan.radius_m;
+  grid.n = std::max(1, static_cast<int>(std::ceil(2.0 * m.spec.pan.radius_m / grid.cell)));
+  grid.occupied.assign(uz(grid.n) * uz(grid.n), 0);
+
+  std::vector<Eigen::Vector2d> shape, placed;
+  std::vector<int> cells;
+  int layer = 0;
+  int in_layer = 0;
+  for (int s = 0; s < m.strands; ++s) {
+    bool done = false;
+    while (!done) {
+      for (int attempt = 0; attempt < kAttemptsPerLayer && !done; ++attempt) {
+        make_shape(m, rng, shape);
+        const double rad = spread * std::sqrt(rng.uniform());
+        const double phi = rng.uniform(0.0, 2.0 * std::numbers::pi);
+        const Eigen::Vector2d c(rad * std::cos(phi), rad * std::sin(phi));
+        placed.resize(shape.size());
+        bool inside = true;
+        for (std::size_t k = 0; k < shape.size(); ++k) {
+          placed[k] = c + shape[k];
+          inside = inside && placed[k].norm() <= spread;
+        }
+        // The first noodle of a layer always fits: pull it inside if the pan is too small.
+        if (!inside && in_layer > 0) continue;
+        if (!inside) {
+          for (auto& p : placed)
+            if (p.norm() > R) p *= R / p.norm();
+        }
+        cells.clear();
+        for (std::size_t k = 0; k + 1 < placed.size(); ++k) {
+          const double len = (placed[k + 1] - placed[k]).norm();
+          const int samples = 1 + static_cast<int>(std::ceil(len / (0.5 * grid.cell)));
+          for (int q = 0; q <= samples; ++q) {
+            const Eigen::Vector2d p = placed[k] + (placed[k + 1] - placed[k]) * (double(q) / samples);
+            cells.push_back(grid.index(p.x(), p.y()));
+          }
+        }
+        bool free = true;
+        for (int idx : cells) free = free && grid.free_around(idx);
+        if (!free) continue;
+        for (int idx : cells) grid.occupied[uz(idx)] = 1;
+        const double z = r + m.spec.placement.drop_height_m + layer * spacing;
+        for (int k = 0; k < n; ++k)
+          st.x.col(s * n + k) = Eigen::Vector3d(placed[uz(k)].x(), placed[uz(k)].y(), z);
+        ++in_layer;
+        done = true;
+      }
+      if (!done) {
+        ++layer;
+        in_layer = 0;
+        std::fill(grid.occupied.begin(), grid.occupied.end(), 0);
+      }
+    }
+  }
+  initial_tools(m, st);
+  return st;
+}
+
+}  // namespace np::sim

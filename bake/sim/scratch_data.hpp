@@ -1,0 +1,100 @@
+#pragma once
+/// \file scratch_data.hpp
+/// Scratch::Impl: every buffer a step reuses, reserved up front so that `step` does not allocate
+/// after warm-up, plus the worker pool. Internal to bake/sim and its tests.
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "bake/sim/model.hpp"
+#include "bake/sim/thread_pool.hpp"
+
+namespace np::sim {
+
+/// Axis-aligned box of one segment, m.
+struct Aabb {
+  std::array<double, 3> lo{};
+  std::array<double, 3> hi{};
+};
+
+/// A candidate pair of segments, a < b.
+struct SegmentPair {
+  std::int32_t a = 0;
+  std::int32_t b = 0;
+  friend bool operator==(const SegmentPair&, const SegmentPair&) = default;
+};
+
+/// A noodle-noodle contact of one substep: closest points at the substep's start.
+struct Contact {
+  std::int32_t a = 0;     ///< segment a (masses seg_mass[a], +1)
+  std::int32_t b = 0;     ///< segment b, a < b
+  double s = 0.0;         ///< barycentric parameter of the closest point on a
+  double t = 0.0;         ///< ... on b
+  Eigen::Vector3d n;      ///< unit normal from b to a at the substep's start
+  double d0 = 0.0;        ///< m, closest distance at the substep's start, d(t) of [3.4]
+  double d1 = 0.0;        ///< m, closest distance at the predicted positions, d(t+dt) of [3.4]
+  double vn_pre = 0.0;    ///< m/s, n . (v_a - v_b) before the response
+  bool active = false;    ///< the response acted on this contact
+};
+
+/// A noodle-tool contact of one substep (the tool has infinite mass, SPEC A5).
+struct ToolContact {
+  std::int32_t seg = 0;
+  std::int32_t tool = 0;
+  double s = 0.0;         ///< barycentric parameter on the noodle segment
+  double t = 0.0;         ///< parameter along the tool axis, 0 = foot, 1 = top
+  Eigen::Vector3d n;      ///< unit normal from the tool axis to the segment
+  double d0 = 0.0;        ///< m, distance at the substep's start
+  double d1 = 0.0;        ///< m, distance at the predicted positions
+  double vn_pre = 0.0;    ///< m/s, normal relative velocity before the response
+  bool active = false;
+};
+
+/// Uniform-grid (spatial hash, Teschner et al. 2003) buffers, rebuilt for each query.
+struct GridScratch {
+  std::vector<std::array<std::int32_t, 6>> range;  ///< [G] cell range lo xyz, hi xyz (inclusive)
+  std::vector<std::int64_t> entry_begin;           ///< [G+1] first entry of each segment
+  std::vector<std::uint64_t> entry_key;            ///< [E] packed cell coordinates
+  std::vector<std::int32_t> entry_seg;             ///< [E]
+  std::vector<std::uint64_t> sorted_key;           ///< [E] entries grouped by hash bucket
+  std::vector<std::int32_t> sorted_seg;            ///< [E]
+  std::vector<std::int64_t> bucket_begin;          ///< [B+1]
+  std::vector<std::int32_t> oversize;              ///< segments too large or non-finite for cells
+  std::uint64_t bucket_mask = 0;                   ///< B - 1, B a power of two
+};
+
+/// Per-worker outputs, merged in worker order.
+struct WorkerBuffers {
+  std::vector<SegmentPair> pairs;
+  std::vector<Contact> contacts;
+  std::vector<ToolContact> tool_contacts;
+  std::int64_t count = 0;  ///< integer reductions (order-independent)
+  bool flag = true;        ///< boolean reductions
+};
+
+struct Scratch::Impl {
+  Impl(const Model& model, int threads);
+
+  ThreadPool pool;
+  Eigen::Matrix3Xd x_prev;   ///< [3 x P] m, positions at the substep's start
+  Eigen::Matrix3Xd x_pred;   ///< [3 x P] m, after integration, before contact and pan
+  Eigen::Matrix3Xd force;    ///< [3 x P] N, force integrators
+  Eigen::Matrix3Xd tool_prev;///< [3 x T] m, tool feet at the substep's start
+  std::vector<double> lambda_stretch;  ///< [G] XPBD multipliers (iterations > 1)
+  std::vector<double> lambda_bend;     ///< [G]
+  std::vector<std::uint8_t> pan_flags; ///< [P] bit 0: on the floor, bit 1: on the wall
+  std::vector<std::uint8_t> touched;   ///< [P] thesis response re-derived this mass
+
+  std::vector<Aabb> aabb;              ///< [G]
+  GridScratch grid;
+  std::vector<WorkerBuffers> workers;  ///< [threads]
+  std::vector<SegmentPair> pairs;      ///< this step's candidate pairs, sorted
+  std::vector<SegmentPair> stat_pairs; ///< the interpenetration statistic's pairs
+  std::vector<SegmentPair> oversize_pairs;
+  std::int32_t last_contacts = 0;      ///< most contacts resolved in one substep of this step
+};
+
+}  // namespace np::sim

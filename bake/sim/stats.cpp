@@ -1,0 +1,56 @@
+// Per-step statistics: contacts, kinetic energy, max strain, interpenetrations, finiteness.
+// Floating-point sums run in a fixed sequential order so every thread count gives the same bits.
+#include <algorithm>
+#include <cmath>
+
+#include "bake/sim/segment_distance.hpp"
+#include "bake/sim/step_phases.hpp"
+
+namespace np::sim {
+
+std::int32_t count_interpenetrations(const Model& m, const State& st, Scratch::Impl& w) {
+  // Tight boxes grown by D/4 overlap exactly when the axes may be closer than D/2.
+  const double half_d = 0.5 * m.contact_distance_m;
+  compute_aabbs(m, st.x, nullptr, 0.0, 0.5 * half_d, w);
+  find_pairs(m, w, w.stat_pairs);
+  for (auto& wb : w.workers) wb.count = 0;
+  w.pool.run(static_cast<std::int64_t>(w.stat_pairs.size()), [&](int worker, std::int64_t b, std::int64_t e) {
+    std::int64_t n = 0;
+    for (auto k = b; k < e; ++k) {
+      const SegmentPair p = w.stat_pairs[uz(k)];
+      const Eigen::Index ia = m.seg_mass[uz(p.a)];
+      const Eigen::Index ib = m.seg_mass[uz(p.b)];
+      const SegmentClosest c = closest_points(st.x.col(ia), st.x.col(ia + 1), st.x.col(ib), st.x.col(ib + 1));
+      n += c.distance < half_d ? 1 : 0;
+    }
+    w.workers[uz(worker)].count = n;
+  }, 1024);
+  std::int64_t total = 0;
+  for (const auto& wb : w.workers) total += wb.count;
+  return static_cast<std::int32_t>(total);
+}
+
+void compute_stats(const Model& m, const State& st, Scratch::Impl& w, Stats& stats) {
+  stats.contacts = w.last_contacts;
+  bool finite = true;
+  double ke = 0.0;
+  for (Eigen::Index i = 0; i < st.x.cols(); ++i) {
+    const double v2 = st.v.col(i).squaredNorm();
+    finite = finite && std::isfinite(v2) && std::isfinite(st.x(0, i)) && std::isfinite(st.x(1, i)) &&
+             std::isfinite(st.x(2, i));
+    ke += v2;
+  }
+  stats.kinetic_energy_j = 0.5 * m.mass_kg * ke;
+  stats.finite = finite;
+  double strain = 0.0;
+  for (int g = 0; g < m.segments; ++g) {
+    const Eigen::Index i = m.seg_mass[uz(g)];
+    const double l0 = m.rest_length_m[uz(g)];
+    const double s = std::abs((st.x.col(i + 1) - st.x.col(i)).norm() - l0) / l0;
+    strain = std::isnan(s) ? strain : std::max(strain, s);
+  }
+  stats.max_strain = static_cast<float>(strain);
+  stats.interpenetrations = finite ? count_interpenetrations(m, st, w) : 0;
+}
+
+}  // namespace np::sim

@@ -1,0 +1,78 @@
+#pragma once
+/// \file step_phases.hpp
+/// The phases of one step, in the order `step` calls them (SPEC part A): forces -> integrate ->
+/// tools -> broad phase -> narrow phase -> response -> pan -> stats. One file per phase or
+/// variant implements these; they share Model (model_data.hpp) and Scratch::Impl
+/// (scratch_data.hpp). Internal to bake/sim and its tests.
+
+#include <Eigen/Core>
+
+#include <vector>
+
+#include "bake/sim/model_data.hpp"
+#include "bake/sim/scratch_data.hpp"
+
+namespace np::sim {
+
+// ---- forces (forces.cpp), SPEC A2 ----
+/// F_i = F_S + F_R + F_D + F_G for every mass, N, written to `force` [3 x P]. Stretch and bend
+/// springs and their dashpots act in equal and opposite pairs, so without gravity the forces
+/// sum to zero (linear momentum is conserved). `with_gravity` = false isolates the internal part.
+void compute_forces(const Model& model, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
+                    Eigen::Matrix3Xd& force, ThreadPool& pool, bool with_gravity = true);
+
+// ---- integrators (one file each), SPEC A3 ----
+// Each sets x_prev = x, advances x and v by one substep h without contacts or the pan, and
+// leaves x_pred = x (the predicted positions the contact response starts from).
+void integrate_explicit_euler(const Model& model, State& state, Scratch::Impl& w);   ///< [3.1]-[3.3]
+void integrate_symplectic_euler(const Model& model, State& state, Scratch::Impl& w);
+void integrate_xpbd(const Model& model, State& state, Scratch::Impl& w);
+
+// ---- tools (tools.cpp), SPEC A5 ----
+/// Tool foot positions at t = 0, and the random walk's initial heading.
+void initial_tools(const Model& model, State& state);
+/// Moves every tool to its path position at time `t_end_s` (the substep's end); the random walk
+/// advances by one substep from the RNG in State. Sets w.tool_prev.
+void advance_tools(const Model& model, State& state, Scratch::Impl& w, double t_end_s);
+
+// ---- broad phase (broadphase_*.cpp) ----
+/// Segment boxes from positions `x`, each grown by `pad` plus, when `v` is given, the distance
+/// its masses can travel in `dt_s` (twice |v| dt plus gravity's share, SPEC A4 broad phase).
+void compute_aabbs(const Model& model, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v,
+                   double dt_s, double pad, Scratch::Impl& w);
+/// Every pair a < b of non-adjacent segments whose boxes (w.aabb) overlap, sorted by (a, b).
+void broadphase_brute(const Model& model, Scratch::Impl& w, std::vector<SegmentPair>& out);
+/// The same pairs as broadphase_brute, found with a uniform grid.
+void broadphase_grid(const Model& model, Scratch::Impl& w, std::vector<SegmentPair>& out);
+/// Dispatches on the model's broad phase.
+void find_pairs(const Model& model, Scratch::Impl& w, std::vector<SegmentPair>& out);
+
+// ---- narrow phase (narrowphase.cpp) ----
+/// Closest points of every candidate pair (w.pairs) and of every segment near a tool, at the
+/// substep's start (x_prev) and at the predicted positions (x); keeps those that can touch this
+/// substep in w.workers[*].contacts / tool_contacts, in sorted pair order.
+void narrow_phase(const Model& model, const State& state, Scratch::Impl& w);
+
+// ---- response (contact_impulse.cpp, contact_thesis.cpp), SPEC A4 ----
+/// Impulse model, position part: pushes every contact to distance D along its normal with
+/// barycentric weights, in sorted pair order (Gauss-Seidel), tools last.
+void impulse_positions(const Model& model, State& state, Scratch::Impl& w);
+/// Impulse model, velocity part: restitution e along the normal and Coulomb friction.
+void impulse_velocities(const Model& model, State& state, Scratch::Impl& w);
+/// Thesis model: approach [3.4] and distance [3.5] tests, averaged-segment exchange [3.6]-[3.8],
+/// positions recomputed from the new velocities.
+void thesis_response(const Model& model, State& state, Scratch::Impl& w);
+
+// ---- pan (pan.cpp), SPEC A5 ----
+/// Projects every mass above the floor (z >= noodle radius) and inside the wall.
+void pan_positions(const Model& model, State& state, Scratch::Impl& w);
+/// v += (x - x_pred) / h for every mass (position corrections become velocity), then floor and
+/// wall restitution and friction for the masses the pan touched.
+void pan_velocities(const Model& model, State& state, Scratch::Impl& w);
+
+// ---- stats (stats.cpp) ----
+void compute_stats(const Model& model, const State& state, Scratch::Impl& w, Stats& stats);
+/// Non-adjacent segment pairs whose axes are closer than D/2 (a fresh grid query).
+std::int32_t count_interpenetrations(const Model& model, const State& state, Scratch::Impl& w);
+
+}  // namespace np::sim

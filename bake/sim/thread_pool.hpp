@@ -1,0 +1,68 @@
+#pragma once
+/// \file thread_pool.hpp
+/// A small fixed pool of worker threads for the step's data-parallel phases. Work is split
+/// into fixed contiguous index ranges, one per worker, in worker order (no work stealing), so
+/// each phase's per-worker outputs can be merged in worker order and every thread count gives
+/// the same result. Worker 0 is the calling thread.
+
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace np::sim {
+
+class ThreadPool {
+ public:
+  /// `threads` >= 1 workers in all (threads - 1 are started here).
+  explicit ThreadPool(int threads);
+  ~ThreadPool();
+  ThreadPool(const ThreadPool&) = delete;
+  ThreadPool& operator=(const ThreadPool&) = delete;
+
+  int size() const { return threads_; }
+
+  /// Calls `fn(worker, begin, end)` for the `size()` contiguous ranges splitting [0, n) and
+  /// returns when all are done. Ranges below `min_per_worker` items run on the caller alone
+  /// (as worker 0 with the whole range): correct because every caller's per-index work is
+  /// independent of the partition. Never allocates.
+  template <class F>
+  void run(std::int64_t n, F&& fn, std::int64_t min_per_worker = 256) {
+    if (n <= 0) return;
+    if (threads_ == 1 || (!force_parallel_ && n < min_per_worker * threads_) || n < threads_) {
+      fn(0, std::int64_t{0}, n);
+      return;
+    }
+    auto trampoline = [](void* ctx, int worker, std::int64_t b, std::int64_t e) {
+      (*static_cast<F*>(ctx))(worker, b, e);
+    };
+    dispatch(trampoline, &fn, n);
+  }
+
+  /// Tests: split even small ranges across workers, to exercise the parallel paths.
+  void set_force_parallel(bool on) { force_parallel_ = on; }
+
+  /// Start of worker w's range when [0, n) is split into `size()` parts.
+  std::int64_t range_begin(std::int64_t n, int w) const { return n * w / threads_; }
+
+ private:
+  using Job = void (*)(void*, int, std::int64_t, std::int64_t);
+  void dispatch(Job job, void* ctx, std::int64_t n);
+  void worker_main(int worker);
+
+  int threads_ = 1;
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable start_cv_;
+  std::condition_variable done_cv_;
+  Job job_ = nullptr;
+  void* ctx_ = nullptr;
+  std::int64_t n_ = 0;
+  std::uint64_t generation_ = 0;
+  int pending_ = 0;
+  bool stop_ = false;
+  bool force_parallel_ = false;
+};
+
+}  // namespace np::sim

@@ -1,0 +1,93 @@
+// Tools (SPEC A5): vertical chopsticks moving in the xy plane along scripted paths. The axis
+// foot is State::tool (z = 0); the random walk keeps its heading in State::tool_aux(0, t).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "bake/sim/rng.hpp"
+#include "bake/sim/step_phases.hpp"
+
+namespace np::sim {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+Eigen::Vector2d keyframe_position(const ToolSpec& t, double time) {
+  const auto& k = t.keyframes;
+  if (k.empty()) return {t.center_x_m, t.center_y_m};
+  if (time <= k.front().t_s) return {k.front().x_m, k.front().y_m};
+  if (time >= k.back().t_s) return {k.back().x_m, k.back().y_m};
+  auto it = std::upper_bound(k.begin(), k.end(), time, [](double v, const Keyframe& f) { return v < f.t_s; });
+  const Keyframe& b = *it;
+  const Keyframe& a = *(it - 1);
+  const double span = b.t_s - a.t_s;
+  const double u = span > 0.0 ? (time - a.t_s) / span : 1.0;
+  return {a.x_m + u * (b.x_m - a.x_m), a.y_m + u * (b.y_m - a.y_m)};
+}
+
+// Scripted (stateless) paths at time `time`.
+Eigen::Vector2d scripted_position(const ToolSpec& t, double time) {
+  const Eigen::Vector2d c(t.center_x_m, t.center_y_m);
+  const double phi = t.period_s > 0.0 ? kTwoPi * time / t.period_s : 0.0;
+  switch (t.path) {
+    case PathKind::kCircle:
+      return c + t.radius_path_m * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+    case PathKind::kFigure8:  // a Lissajous 1:2 figure-eight through the centre
+      return c + t.radius_path_m * Eigen::Vector2d(std::sin(phi), 0.5 * std::sin(2.0 * phi));
+    case PathKind::kKeyframes:
+      return keyframe_position(t, time);
+    case PathKind::kRandomWalk:
+      break;
+  }
+  return c;
+}
+
+// Keeps the chopstick inside the pan wall.
+Eigen::Vector2d inside_pan(const Model& m, const ToolSpec& t, Eigen::Vector2d p) {
+  const double lim = std::max(m.spec.pan.radius_m - t.radius_m, 0.0);
+  const double r = p.norm();
+  if (r > lim && r > 0.0) p *= lim / r;
+  return p;
+}
+
+}  // namespace
+
+void initial_tools(const Model& m, State& st) {
+  Rng rng(st.rng);
+  for (int k = 0; k < m.tools; ++k) {
+    const ToolSpec& t = m.spec.tools[uz(k)];
+    const Eigen::Vector2d p = inside_pan(m, t, scripted_position(t, 0.0));
+    st.tool.col(k) = Eigen::Vector3d(p.x(), p.y(), 0.0);
+    st.tool_aux.col(k).setZero();
+    if (t.path == PathKind::kRandomWalk) st.tool_aux(0, k) = rng.uniform(0.0, kTwoPi);
+  }
+}
+
+void advance_tools(const Model& m, State& st, Scratch::Impl& w, double t_end_s) {
+  w.tool_prev = st.tool;
+  const double h = m.h_s;
+  for (int k = 0; k < m.tools; ++k) {
+    const ToolSpec& t = m.spec.tools[uz(k)];
+    Eigen::Vector2d p;
+    if (t.path == PathKind::kRandomWalk) {
+      // Heading diffuses at turn_rate rad/sqrt(s); the walk turns back at radius_path_m.
+      Rng rng(st.rng);
+      double heading = st.tool_aux(0, k) + t.turn_rate * std::sqrt(h) * rng.normal();
+      const Eigen::Vector2d c(t.center_x_m, t.center_y_m);
+      p = st.tool.col(k).head<2>() + t.speed_m_s * h * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+      const Eigen::Vector2d rel = p - c;
+      const double r = rel.norm();
+      if (r > t.radius_path_m && r > 0.0) {
+        p = c + rel * (t.radius_path_m / r);
+        heading = std::atan2(-rel.y(), -rel.x()) + rng.uniform(-1.0, 1.0);
+      }
+      st.tool_aux(0, k) = std::remainder(heading, kTwoPi);
+    } else {
+      p = scripted_position(t, t_end_s);
+    }
+    p = inside_pan(m, t, p);
+    st.tool.col(k) = Eigen::Vector3d(p.x(), p.y(), 0.0);
+  }
+}
+
+}  // namespace np::sim

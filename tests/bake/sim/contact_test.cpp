@@ -1,0 +1,110 @@
+// SPEC A4: a head-on collision of two segments leaves the relative normal velocity at -e times
+// the incoming one, for the impulse model and for the thesis's [3.7]/[3.8].
+#include <catch2/catch.hpp>
+
+#include "bake/sim/model_data.hpp"
+#include "tests/bake/sim/scenes.hpp"
+
+using namespace np::sim;
+
+namespace {
+
+struct Outcome {
+  double incoming = 0.0;  // relative normal velocity before, (v_a - v_b) . z
+  double outgoing = 0.0;
+  Eigen::Vector3d momentum_before, momentum_after;
+  int contacts_seen = 0;
+};
+
+// Segment a along x above segment b along y, approaching along z at 2u; no gravity, huge pan.
+Outcome head_on(ContactModel model, Integrator integrator, double e, double u) {
+  ModelSpec spec = test::small_scene(2, 2);
+  spec.pan.radius_m = 1.0;
+  spec.noodles.length_m = 0.02;
+  spec.noodles.damping = 0.0;
+  spec.solver.gravity_m_s2 = 0.0;
+  spec.solver.integrator = integrator;
+  if (integrator != Integrator::kXpbd) spec.noodles.stretch_stiffness = 50.0;
+  spec.contact.model = model;
+  spec.contact.restitution = e;
+  spec.contact.friction = 0.0;
+  auto m = compile_model(spec);
+  State st = initial_state(*m);
+  st.x.col(0) = Eigen::Vector3d(-0.01, 0.0, 0.506);
+  st.x.col(1) = Eigen::Vector3d(0.01, 0.0, 0.506);
+  st.x.col(2) = Eigen::Vector3d(0.0, -0.01, 0.5);
+  st.x.col(3) = Eigen::Vector3d(0.0, 0.01, 0.5);
+  st.v.col(0) = st.v.col(1) = Eigen::Vector3d(0.0, 0.0, -u);
+  st.v.col(2) = st.v.col(3) = Eigen::Vector3d(0.0, 0.0, u);
+  Outcome out;
+  out.incoming = -2.0 * u;
+  out.momentum_before = st.v.rowwise().sum();
+  Scratch scratch(*m, 1);
+  Stats stats;
+  for (int k = 0; k < 40; ++k) {
+    step(*m, st, scratch, stats);
+    out.contacts_seen += stats.contacts;
+  }
+  out.outgoing = 0.5 * (st.v(2, 0) + st.v(2, 1)) - 0.5 * (st.v(2, 2) + st.v(2, 3));
+  out.momentum_after = st.v.rowwise().sum();
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("impulse model: head-on restitution is exactly -e", "[contact][impulse]") {
+  for (double e : {0.0, 0.3, 0.8, 1.0}) {
+    const Outcome o = head_on(ContactModel::kImpulse, Integrator::kXpbd, e, 0.5);
+    INFO("e = " << e);
+    REQUIRE(o.contacts_seen > 0);
+    CHECK(o.outgoing == Approx(-e * o.incoming).margin(1e-9));
+    CHECK((o.momentum_after - o.momentum_before).norm() < 1e-12);
+  }
+}
+
+TEST_CASE("impulse model with symplectic Euler: head-on restitution is -e", "[contact][impulse]") {
+  const Outcome o = head_on(ContactModel::kImpulse, Integrator::kSymplecticEuler, 0.5, 0.3);
+  REQUIRE(o.contacts_seen > 0);
+  CHECK(o.outgoing == Approx(0.5 * 0.6).margin(1e-9));
+}
+
+TEST_CASE("thesis model [3.7]/[3.8]: head-on restitution is exactly -e", "[contact][thesis]") {
+  for (double e : {0.0, 0.5, 1.0}) {
+    const Outcome o = head_on(ContactModel::kThesis, Integrator::kXpbd, e, 0.5);
+    INFO("e = " << e);
+    REQUIRE(o.contacts_seen > 0);
+    CHECK(o.outgoing == Approx(-e * o.incoming).margin(1e-9));
+    CHECK((o.momentum_after - o.momentum_before).norm() < 1e-12);
+  }
+}
+
+TEST_CASE("impulse model: contacts keep segments apart at high speed (no tunnelling)", "[contact][impulse]") {
+  // 6 m/s closing speed: 6.7 mm per substep, over three times the contact distance.
+  const Outcome o = head_on(ContactModel::kImpulse, Integrator::kXpbd, 0.0, 3.0);
+  REQUIRE(o.contacts_seen > 0);
+  CHECK(o.outgoing == Approx(0.0).margin(1e-9));  // e = 0: they stop along the normal
+}
+
+TEST_CASE("a chopstick pushes a noodle segment as an infinite mass", "[contact][tools]") {
+  ModelSpec spec = test::small_scene(1, 2);
+  spec.noodles.length_m = 0.02;
+  spec.contact.restitution = 0.0;
+  ToolSpec t;
+  t.path = PathKind::kKeyframes;
+  t.keyframes = {{0.0, -0.05, 0.0}, {1.0, 0.05, 0.0}};  // 0.1 m/s along +x
+  spec.tools = {t};
+  auto m = compile_model(spec);
+  State st = initial_state(*m);
+  st.x.col(0) = Eigen::Vector3d(0.0, -0.01, m->noodle_radius_m);
+  st.x.col(1) = Eigen::Vector3d(0.0, 0.01, m->noodle_radius_m);
+  Scratch scratch(*m, 1);
+  Stats stats;
+  const int steps = static_cast<int>(0.9 / m->dt_s);
+  for (int k = 0; k < steps; ++k) step(*m, st, scratch, stats);
+  // The tool reached x = 0.04; the noodle is ahead of it by at least the reach.
+  const double reach = t.radius_m + 0.5 * m->contact_distance_m;
+  const double tool_x = st.tool(0, 0);
+  CHECK(tool_x == Approx(0.04).margin(1e-3));
+  CHECK(st.x(0, 0) >= tool_x + reach - 1e-4);
+  CHECK(st.x(0, 1) >= tool_x + reach - 1e-4);
+}

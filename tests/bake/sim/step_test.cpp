@@ -1,0 +1,126 @@
+// Determinism (1 vs 2 vs 4 threads, same seed twice, resume from State), no allocation in
+// step after warm-up, and zero interpenetrations in a stirred pile.
+#include <catch2/catch.hpp>
+
+#include <cstring>
+
+#include "bake/sim/step_phases.hpp"
+#include "tests/bake/sim/scenes.hpp"
+
+using namespace np::sim;
+
+namespace {
+
+struct Run {
+  std::uint64_t hash = 0;
+  std::vector<Stats> stats;
+};
+
+Run run(const ModelSpec& spec, int threads, int steps) {
+  auto m = compile_model(spec);
+  State st = initial_state(*m);
+  Scratch scratch(*m, threads);
+  scratch.impl().pool.set_force_parallel(threads > 1);
+  Run r;
+  Stats stats;
+  for (int k = 0; k < steps; ++k) {
+    step(*m, st, scratch, stats);
+    r.stats.push_back(stats);
+  }
+  r.hash = state_hash(st);
+  return r;
+}
+
+bool same_stats(const Stats& a, const Stats& b) {
+  return a.contacts == b.contacts && std::memcmp(&a.kinetic_energy_j, &b.kinetic_energy_j, sizeof(double)) == 0 &&
+         a.max_strain == b.max_strain && a.interpenetrations == b.interpenetrations && a.finite == b.finite;
+}
+
+}  // namespace
+
+TEST_CASE("1, 2 and 4 threads give bit-identical states and stats", "[step][determinism]") {
+  const ModelSpec spec = test::stirred_scene(40, 10);
+  const Run r1 = run(spec, 1, 120);
+  const Run r2 = run(spec, 2, 120);
+  const Run r4 = run(spec, 4, 120);
+  CHECK(r1.hash == r2.hash);
+  CHECK(r1.hash == r4.hash);
+  int contacts = 0;
+  for (std::size_t k = 0; k < r1.stats.size(); ++k) {
+    REQUIRE(same_stats(r1.stats[k], r2.stats[k]));
+    REQUIRE(same_stats(r1.stats[k], r4.stats[k]));
+    contacts += r1.stats[k].contacts;
+  }
+  CHECK(contacts > 0);  // the run exercised contacts
+}
+
+TEST_CASE("the same seed gives the same hash; another seed another", "[step][determinism]") {
+  const ModelSpec a = test::stirred_scene(10, 6, 21);
+  const ModelSpec b = test::stirred_scene(10, 6, 22);
+  const Run r1 = run(a, 1, 60);
+  const Run r2 = run(a, 1, 60);
+  const Run r3 = run(b, 1, 60);
+  CHECK(r1.hash == r2.hash);
+  CHECK(r1.hash != r3.hash);
+}
+
+TEST_CASE("continuing from a copied State equals the uninterrupted run", "[step][determinism]") {
+  const ModelSpec spec = test::stirred_scene(12, 6);
+  auto m = compile_model(spec);
+  State st = initial_state(*m);
+  Scratch scratch(*m, 1);
+  Stats stats;
+  for (int k = 0; k < 50; ++k) step(*m, st, scratch, stats);
+  State checkpoint = st;  // exactly the fields a checkpoint stores
+  for (int k = 0; k < 50; ++k) step(*m, st, scratch, stats);
+  Scratch fresh(*m, 2);
+  for (int k = 0; k < 50; ++k) step(*m, checkpoint, fresh, stats);
+  CHECK(state_hash(checkpoint) == state_hash(st));
+}
+
+TEST_CASE("step does not grow any buffer after warm-up", "[step][allocation]") {
+  const ModelSpec spec = test::stirred_scene(10, 6);
+  auto m = compile_model(spec);
+  State st = initial_state(*m);
+  Scratch scratch(*m, 2);
+  auto& w = scratch.impl();
+  Stats stats;
+  const int warm = static_cast<int>(1.0 / m->dt_s);  // the drop and landing
+  for (int k = 0; k < warm; ++k) step(*m, st, scratch, stats);
+  auto capacities = [&] {
+    std::vector<std::size_t> c = {w.pairs.capacity(), w.stat_pairs.capacity(), w.oversize_pairs.capacity(),
+                                  w.grid.entry_key.capacity(), w.grid.sorted_key.capacity(),
+                                  w.grid.oversize.capacity(), w.aabb.capacity()};
+    for (auto& wb : w.workers) {
+      c.push_back(wb.pairs.capacity());
+      c.push_back(wb.contacts.capacity());
+      c.push_back(wb.tool_contacts.capacity());
+    }
+    return c;
+  };
+  const auto before = capacities();
+  const double* x_data = st.x.data();
+  for (int k = 0; k < 10000; ++k) step(*m, st, scratch, stats);
+  CHECK(capacities() == before);
+  CHECK(st.x.data() == x_data);
+  CHECK(stats.finite);
+}
+
+TEST_CASE("a stirred pile never interpenetrates", "[step][contact]") {
+  const ModelSpec spec = test::stirred_scene(30, 12);
+  auto m = compile_model(spec);
+  State st = initial_state(*m);
+  Scratch scratch(*m, 1);
+  Stats stats;
+  int worst = 0;
+  int contacts = 0;
+  const int steps = static_cast<int>(2.0 / m->dt_s);
+  for (int k = 0; k < steps; ++k) {
+    step(*m, st, scratch, stats);
+    worst = std::max(worst, static_cast<int>(stats.interpenetrations));
+    contacts = std::max(contacts, static_cast<int>(stats.contacts));
+  }
+  CHECK(worst == 0);
+  CHECK(contacts > 10);
+  CHECK(stats.max_strain < 0.1f);
+}

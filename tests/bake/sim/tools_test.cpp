@@ -1,0 +1,75 @@
+// SPEC A5: scripted tool paths.
+#include <catch2/catch.hpp>
+
+#include <numbers>
+
+#include "bake/sim/step_phases.hpp"
+#include "tests/bake/sim/scenes.hpp"
+
+using namespace np::sim;
+
+namespace {
+Eigen::Vector2d tool_at(const ToolSpec& t, double seconds) {
+  ModelSpec spec = test::small_scene(1, 2);
+  spec.tools = {t};
+  auto m = compile_model(spec);
+  State st = initial_state(*m);
+  Scratch scratch(*m, 1);
+  Stats stats;
+  const auto steps = static_cast<int>(std::lround(seconds / m->dt_s));
+  for (int k = 0; k < steps; ++k) step(*m, st, scratch, stats);
+  return st.tool.col(0).head<2>();
+}
+}  // namespace
+
+TEST_CASE("circle, figure-eight and keyframe paths are where they should be", "[tools]") {
+  ToolSpec c;
+  c.path = PathKind::kCircle;
+  c.center_x_m = 0.01;
+  c.radius_path_m = 0.05;
+  c.period_s = 1.0;
+  const Eigen::Vector2d q = tool_at(c, 0.25);  // a quarter turn
+  CHECK(q.x() == Approx(0.01).margin(1e-9));
+  CHECK(q.y() == Approx(0.05).margin(1e-9));
+
+  ToolSpec f = c;
+  f.path = PathKind::kFigure8;
+  const Eigen::Vector2d p = tool_at(f, 0.125);
+  CHECK(p.x() == Approx(0.01 + 0.05 * std::sin(std::numbers::pi / 4)).margin(1e-9));
+  CHECK(p.y() == Approx(0.025).margin(1e-9));
+
+  ToolSpec k;
+  k.path = PathKind::kKeyframes;
+  k.keyframes = {{0.0, 0.0, 0.0}, {1.0, 0.1, 0.0}, {2.0, 0.1, -0.1}};
+  const Eigen::Vector2d r = tool_at(k, 1.5);
+  CHECK(r.x() == Approx(0.1).margin(1e-9));
+  CHECK(r.y() == Approx(-0.05).margin(1e-9));
+}
+
+TEST_CASE("the random walk moves at its speed and stays within its radius", "[tools]") {
+  ToolSpec t;
+  t.path = PathKind::kRandomWalk;
+  t.center_x_m = 0.02;
+  t.radius_path_m = 0.04;
+  t.speed_m_s = 0.2;
+  ModelSpec spec = test::small_scene(1, 2);
+  spec.tools = {t};
+  auto m = compile_model(spec);
+  State st = initial_state(*m);
+  Scratch scratch(*m, 1);
+  Stats stats;
+  double path = 0.0;
+  double farthest = 0.0;
+  Eigen::Vector2d last = st.tool.col(0).head<2>();
+  const int steps = static_cast<int>(3.0 / m->dt_s);
+  for (int k = 0; k < steps; ++k) {
+    step(*m, st, scratch, stats);
+    const Eigen::Vector2d now = st.tool.col(0).head<2>();
+    path += (now - last).norm();
+    last = now;
+    farthest = std::max(farthest, (now - Eigen::Vector2d(0.02, 0.0)).norm());
+  }
+  CHECK(farthest <= 0.04 + 1e-12);
+  CHECK(farthest > 0.02);
+  CHECK(path == Approx(0.2 * 3.0).epsilon(0.1));  // clamping at the bound shortens it a little
+}

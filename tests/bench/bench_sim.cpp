@@ -1,0 +1,93 @@
+// bench_sim: wall time of the noodle simulation on the scenes, as CSV.
+//   bench_sim [--quick] [SCENE_FILTER]
+// Columns: scene,threads,masses,steps,wall_s,ns_per_mass_step,interpenetrations,hash
+// (interpenetrations = the max over all recorded frames, hash = state_hash at the end).
+// Scenes are built as ModelSpec here, with the library's default solver settings.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "bake/sim/model.hpp"
+
+namespace {
+
+using np::sim::ModelSpec;
+
+ModelSpec base(const char* name, int count, int masses, double duration_s) {
+  ModelSpec s;
+  s.name = name;
+  s.seed = 7;
+  s.fps = 28.0;
+  s.duration_s = duration_s;
+  s.noodles.count = count;
+  s.noodles.masses_per_noodle = masses;
+  np::sim::ToolSpec a;  // two chopsticks moving untidily (seeded random walks)
+  a.path = np::sim::PathKind::kRandomWalk;
+  a.center_x_m = -0.02;
+  np::sim::ToolSpec b = a;
+  b.center_x_m = 0.02;
+  b.speed_m_s = 0.12;
+  s.tools = {a, b};
+  return s;
+}
+
+struct Scene {
+  const char* name;
+  ModelSpec spec;
+};
+
+std::vector<Scene> scenes(bool quick) {
+  const double d = quick ? 2.0 : 10.0;
+  std::vector<Scene> out;
+  out.push_back({"paper", base("paper", 50, 6, d)});  // thesis: 50 x 6, 32.5 cm pan, 6.4 cm wall
+  out.push_back({"200x24", base("200x24", 200, 24, d)});
+  ModelSpec big = base("1000x40", 1000, 40, quick ? 1.0 : d);
+  out.push_back({"1000x40", big});
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  std::string filter;
+  std::vector<int> thread_counts = {1, 2};
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0) quick = true;
+    else if (std::strcmp(argv[i], "--help") == 0) {
+      std::printf("usage: bench_sim [--quick] [--threads N] [SCENE_FILTER]\n");
+      return 0;
+    } else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) thread_counts = {std::atoi(argv[++i])};
+    else filter = argv[i];
+  }
+  std::printf("scene,threads,masses,steps,wall_s,ns_per_mass_step,interpenetrations,hash\n");
+  for (const Scene& sc : scenes(quick)) {
+    if (!filter.empty() && std::string(sc.name).find(filter) == std::string::npos) continue;
+    auto model = np::sim::compile_model(sc.spec);
+    const int per_frame = np::sim::steps_per_frame(*model);
+    const auto frames = static_cast<long>(sc.spec.duration_s * sc.spec.fps + 0.5);
+    for (int threads : thread_counts) {
+      np::sim::State state = np::sim::initial_state(*model);
+      np::sim::Scratch scratch(*model, threads);
+      np::sim::Stats stats;
+      int worst = 0;
+      const auto t0 = std::chrono::steady_clock::now();
+      for (long f = 0; f < frames; ++f) {
+        for (int k = 0; k < per_frame; ++k) np::sim::step(*model, state, scratch, stats);
+        worst = std::max(worst, static_cast<int>(stats.interpenetrations));
+        if (!stats.finite) break;
+      }
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const long steps = static_cast<long>(state.step);
+      const int P = np::sim::mass_count(*model);
+      std::printf("%s,%d,%d,%ld,%.4f,%.2f,%d,%016llx\n", sc.name, threads, P, steps, wall,
+                  wall * 1e9 / (double(P) * double(std::max(steps, 1L))), worst,
+                  static_cast<unsigned long long>(np::sim::state_hash(state)));
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
