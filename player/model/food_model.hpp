@@ -193,6 +193,7 @@ struct Model {
   std::vector<Eigen::Vector2d> wall_normal;      ///< [W] outward unit normal at each wall cell
   std::vector<double> rim_distance_m;            ///< [N] R - |m_ij|, distance to the wall, m
   std::vector<std::array<int, 4>> quads;         ///< [Q] corners (i,j), (i+1,j), (i+1,j+1), (i,j+1)
+  std::vector<std::array<Eigen::Vector2d, 4>> quad_rel_m;  ///< [Q] m' [2.25]: corners relative to the quad centre, m
   AtlasLoop loop;                                ///< the noodle animation's loop
   std::vector<int> transition_offsets;           ///< [frame_count + 1] CSR into transition_targets
   std::vector<int> transition_targets;           ///< [T] target frame of each transition, by source frame
@@ -248,7 +249,7 @@ struct Scratch {
   std::vector<double> pan_add_m;        ///< [N] the pan surface added this frame
   std::vector<double> tool_delta_m;     ///< [N] tool removal + re-addition this frame
   std::vector<double> collapse_m;       ///< [N] heights after the collapse sweeps
-  std::vector<double> boundary_m;       ///< [N] spill boundary height per cell
+  std::vector<double> boundary_m;       ///< [N] spill boundary per cell (exact near it, a lower bound elsewhere)
 };
 
 /// Table 4.1's model rows, in step order.

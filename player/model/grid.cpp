@@ -69,7 +69,12 @@ void build_lists(Model& m) {
       m.wall_normal.push_back(radius > 0.0 ? Eigen::Vector2d(m.position_m[c] / radius) : Eigen::Vector2d(1.0, 0.0));
     }
     const int c10 = m.cell_at(i + 1, j), c11 = m.cell_at(i + 1, j + 1), c01 = m.cell_at(i, j + 1);
-    if (c10 >= 0 && c11 >= 0 && c01 >= 0) m.quads.push_back({c, c10, c11, c01});
+    if (c10 >= 0 && c11 >= 0 && c01 >= 0) {
+      m.quads.push_back({c, c10, c11, c01});
+      const Eigen::Vector2d centre = 0.25 * (m.position_m[c] + m.position_m[c10] + m.position_m[c11] + m.position_m[c01]);
+      m.quad_rel_m.push_back({Eigen::Vector2d(m.position_m[c] - centre), Eigen::Vector2d(m.position_m[c10] - centre),
+                              Eigen::Vector2d(m.position_m[c11] - centre), Eigen::Vector2d(m.position_m[c01] - centre)});
+    }
   }
 }
 

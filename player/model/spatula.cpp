@@ -73,23 +73,48 @@ struct SweptHull {
     return any;
   }
 
-  bool inside(const Eigen::Vector2d& x, double eps) const {
-    for (int s = 0; s < 4; ++s) {
-      if (!tri_ok[s]) continue;
-      const auto& t = tri[s];
-      const Eigen::Vector2d a = q[t[0]], b = q[t[1]], c = q[t[2]];
-      const double d1 = (b - a).x() * (x - a).y() - (b - a).y() * (x - a).x();
-      const double d2 = (c - b).x() * (x - b).y() - (c - b).y() * (x - b).x();
-      const double d3 = (a - c).x() * (x - c).y() - (a - c).y() * (x - c).x();
-      const bool neg = d1 < -eps || d2 < -eps || d3 < -eps;
-      const bool pos = d1 > eps || d2 > eps || d3 > eps;
-      if (!(neg && pos)) return true;
+  // The floor projection of the hull as a counter-clockwise convex polygon (Andrew's monotone chain).
+  std::array<Eigen::Vector2d, 4> poly;
+  int poly_n = 0;
+  bool flat = false;  // both poses at one height: every facet is horizontal
+
+  static double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  }
+  void build_polygon() {
+    std::array<Eigen::Vector2d, 4> p = q;
+    std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+    });
+    std::array<Eigen::Vector2d, 8> h;
+    int k = 0;
+    for (int i = 0; i < 4; ++i) {  // lower chain
+      while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0.0) --k;
+      h[k++] = p[i];
     }
-    return false;
+    for (int i = 2, t = k + 1; i >= 0; --i) {  // upper chain
+      while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0.0) --k;
+      h[k++] = p[i];
+    }
+    poly_n = std::min(4, k - 1);
+    for (int i = 0; i < poly_n; ++i) poly[i] = h[i];
+    flat = std::abs(z_low[0] - z_low[2]) <= 1e-12;
+  }
+
+  bool inside(const Eigen::Vector2d& x, double eps) const {
+    if (poly_n < 3) return false;
+    for (int i = 0; i < poly_n; ++i)
+      if (cross(poly[i], poly[(i + 1) % poly_n], x) < -eps) return false;
+    return true;
   }
 
   /// h_low, h_high of the vertical line through x ([2.26] on every facet).
   void heights(const Eigen::Vector2d& x, double& h_low, double& h_high) const {
+    if (flat) {
+      h_low = z_low[0];
+      h_high = z_high[0];
+      return;
+    }
     h_low = -1e300;
     h_high = 1e300;
     for (int s = 0; s < 4; ++s) {
@@ -155,6 +180,7 @@ ToolResult tool_surface(const Model& model, State& state, const SpatulaInput& sp
   for (int k = 0; k < 4; ++k) hull.z_high[k] = hull.z_low[k] + sp.height_m;
   const double h = model.cell_size_m;
   if (!hull.build(1e-12 * h * h, 1e-12)) return out;
+  hull.build_polygon();
 
   // [2.26]-[2.28]: interference and swept removal.
   Eigen::Vector2d lo = hull.q[0], hi = hull.q[0];

@@ -64,13 +64,26 @@ double spill(const Model& model, State& state, Scratch& scratch, const Force& fo
   const ModelConfig& cfg = model.config;
   const double r = cfg.pan.radius_m;
   const double rim = cfg.pan.wall_height_m;
-  const double tan_theta = std::tan(cfg.spill.angle_of_repose_deg * (std::numbers::pi / 180.0));
   const double theta = cfg.spill.angle_of_repose_deg * (std::numbers::pi / 180.0);
+  const double tan_theta = std::tan(theta);
   const double min_angle = -80.0 * std::numbers::pi / 180.0;
   const bool tilted = force.downhill.squaredNorm() > 0.0;
+  // Every path's angle θ - α_path is at least θ - α, and every path is at least the distance to
+  // the nearest wall, so while θ >= α a cell below rim + d_near tan(θ - α) cannot spill: only the
+  // few cells above that bound need their boundary (tan per cell is the expensive part).
+  const double worst = std::max(min_angle, theta - force.tilt_rad);
+  const double tan_worst = std::tan(worst);
+  const bool bound_holds = worst >= 0.0;
   auto& boundary = scratch.boundary_m;
+  double spilled = 0.0;
   const auto n = state.height_m.size();
   for (std::size_t c = 0; c < n; ++c) {
+    const double f = state.height_m[c];
+    const double d_near = model.rim_distance_m[c];
+    if (bound_holds && f <= rim + d_near * tan_worst) {
+      boundary[c] = rim + d_near * tan_worst;  // a lower bound, enough for drawing and stats
+      continue;
+    }
     const Eigen::Vector2d& m = model.position_m[c];
     // A: food at a cell can leave over the rim where the path is shortest (the nearest wall) or
     // where the tilt lowers it (the downhill rim). Along a path of length d it stands up to
@@ -79,28 +92,22 @@ double spill(const Model& model, State& state, Scratch& scratch, const Force& fo
     // the tilt.
     const double radius = m.norm();
     const double radial_tilt = tilted && radius > 0.0 ? force.tilt_rad * (m / radius).dot(force.downhill) : 0.0;
-    double b = rim + model.rim_distance_m[c] * std::tan(std::max(min_angle, theta - radial_tilt));
-    if (tilted) b = std::min(b, rim + ray_to_rim(m, force.downhill, r) * std::tan(std::max(min_angle, theta - force.tilt_rad)));
-    if (tool.pushing) {  // B: the rim in the push direction, plus the repose cone
-      b = std::min(b, rim + ray_to_rim(m, tool.push_dir, r) * tan_theta);
-    }
-    boundary[c] = std::max(0.0, b);
-  }
-  double spilled = 0.0;
-  for (std::size_t c = 0; c < n; ++c) {
-    const double excess = state.height_m[c] - boundary[c];
+    double b = rim + d_near * std::tan(std::max(min_angle, theta - radial_tilt));
+    if (tilted) b = std::min(b, rim + ray_to_rim(m, force.downhill, r) * tan_worst);
+    if (tool.pushing) b = std::min(b, rim + ray_to_rim(m, tool.push_dir, r) * tan_theta);  // B: the push direction
+    b = std::max(0.0, b);
+    boundary[c] = b;
+    const double excess = f - b;
     if (!(excess > 0.0)) continue;
-    state.height_m[c] = boundary[c];
+    state.height_m[c] = b;
     const double v = model.area_m2[c] * excess;
     spilled += v;
     state.spill_carry_m3 += v;
-    const Eigen::Vector2d& m = model.position_m[c];
-    const double radius = m.norm();
-    Eigen::Vector2d dir = tool.pushing ? tool.push_dir
-                          : force.downhill.squaredNorm() > 0.0 ? force.downhill
-                          : radius > 0.0 ? Eigen::Vector2d(m / radius)
-                                         : Eigen::Vector2d(1.0, 0.0);
-    emit(model, state, static_cast<int>(c), boundary[c] + 0.5 * excess, dir);
+    const Eigen::Vector2d dir = tool.pushing ? tool.push_dir
+                                : tilted     ? force.downhill
+                                : radius > 0.0 ? Eigen::Vector2d(m / radius)
+                                               : Eigen::Vector2d(1.0, 0.0);
+    emit(model, state, static_cast<int>(c), b + 0.5 * excess, dir);
   }
   advance_free_particles(model, state, force.gravity_pan, dt_s);
   return spilled;
@@ -113,12 +120,16 @@ void draw_existence_particles(const Model& model, State& state) {
   const double h = model.cell_size_m;
   const double inv_ref = 1.0 / model.config.spill.existence_reference_height_m;
   int shown = 0;
+  const auto n64 = static_cast<std::uint64_t>(n);
   for (std::size_t k = 0; k < state.existence_m.size() && n > 0; ++k) {
-    const int c = std::min(n - 1, static_cast<int>(rng_uniform(state.rng) * n));
-    const double u = rng_uniform(state.rng);
-    const double jx = rng_uniform(state.rng) - 0.5, jy = rng_uniform(state.rng) - 0.5;
+    const std::uint64_t r1 = rng_next(state.rng);
+    const int c = static_cast<int>(((r1 >> 32) * n64) >> 32);  // uniform cell (multiply-shift)
+    const double u = static_cast<double>(r1 & 0xFFFFFFFFull) * 0x1.0p-32;
     const double f = state.height_m[c];
     if (!(u < f * inv_ref)) continue;
+    const std::uint64_t r2 = rng_next(state.rng);
+    const double jx = static_cast<double>(r2 >> 32) * 0x1.0p-32 - 0.5;
+    const double jy = static_cast<double>(r2 & 0xFFFFFFFFull) * 0x1.0p-32 - 0.5;
     const Eigen::Vector2d& m = model.position_m[c];
     state.existence_m[shown++] = Eigen::Vector3f(static_cast<float>(m.x() + jx * h), static_cast<float>(m.y() + jy * h),
                                                  static_cast<float>(f));

@@ -22,13 +22,11 @@ void slide_textures(const Model& model, State& state) {
   const double max2 = tc.max_offset_m * tc.max_offset_m;
   for (std::size_t q = 0; q < model.quads.size(); ++q) {
     const auto& corners = model.quads[q];
-    Eigen::Vector2d centre(0.0, 0.0);
-    for (int c : corners) centre += model.position_m[c];
-    centre *= 0.25;
+    const auto& rel = model.quad_rel_m[q];  // [2.25] m'_ij
     Eigen::Vector2d sum(0.0, 0.0);
-    for (int c : corners) {
-      const Eigen::Vector2d m_rel = model.position_m[c] - centre;  // [2.25] m'_ij
-      sum += (state.height_m[c] - state.previous_height_m[c]) * m_rel;
+    for (int k = 0; k < 4; ++k) {
+      const int c = corners[k];
+      sum += (state.height_m[c] - state.previous_height_m[c]) * rel[k];
     }
     const Eigen::Vector2d dv = -tc.gain_per_m * sum;                     // [2.24] Δv = -Σ Δf m'
     Eigen::Vector2d& v = state.tex_velocity_m[q];
