@@ -3,10 +3,19 @@
 #include <catch2/catch.hpp>
 #include <hdf5.h>
 
+#include <signal.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -188,6 +197,27 @@ TEST_CASE("bake simulate: writes a complete clip and its XDMF sidecar") {
   const std::string xmf((std::istreambuf_iterator<char>(xin)), std::istreambuf_iterator<char>());
   REQUIRE(xmf.find("c.h5:/frames/by_index/000027") != std::string::npos);
   REQUIRE(xmf.find("000028") == std::string::npos);
+  // Every DataItem resolves to a dataset of exactly the Dimensions it states.
+  const std::regex item("<DataItem Dimensions=\"([0-9 ]+)\"[^>]*>c\\.h5:([^<]+)</DataItem>");
+  const hid_t f = H5Fopen((dir / "c.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  int items = 0;
+  for (auto it = std::sregex_iterator(xmf.begin(), xmf.end(), item); it != std::sregex_iterator(); ++it, ++items) {
+    INFO((*it)[2].str());
+    const hid_t ds = H5Dopen2(f, (*it)[2].str().c_str(), H5P_DEFAULT);
+    REQUIRE(ds >= 0);
+    const hid_t sp = H5Dget_space(ds);
+    hsize_t d[3] = {0, 0, 0};
+    const int rank = H5Sget_simple_extent_dims(sp, d, nullptr);
+    std::string dims;
+    for (int i = 0; i < rank; ++i) dims += (i ? " " : "") + std::to_string(d[i]);
+    REQUIRE(dims == (*it)[1].str());
+    std::vector<float> buf(d[0] * (rank > 1 ? d[1] : 1));
+    REQUIRE(H5Dread(ds, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) >= 0);
+    H5Sclose(sp);
+    H5Dclose(ds);
+  }
+  H5Fclose(f);
+  REQUIRE(items == 2 * 28);
 }
 
 TEST_CASE("bake simulate: h5dump and h5py read the clip with no project code") {
@@ -269,6 +299,42 @@ TEST_CASE("bake simulate: a bake killed without warning resumes from its last pe
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   require_same_datasets(dir / "full.h5", out);
+}
+
+TEST_CASE("bake simulate: a real SIGINT writes a checkpoint and exits 130; --resume finishes the clip") {
+  np::test::TempDir dir("e2e-sim");
+  std::string text = tiny_scene();
+  text.replace(text.find("duration_s: 1.0"), 15, "duration_s: 30.0");  // long enough to be interrupted
+  const auto scene = dir.write("s.yaml", text);
+  const std::string out = (dir / "c.h5").string();
+  const fs::path partial = dir / ".c.h5.partial";
+  std::vector<std::string> args = {bake(), "simulate", scene.string(), "-o", out, "--progress", "json"};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  REQUIRE(posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ) == 0);
+  posix_spawn_file_actions_destroy(&fa);
+  // Wait until the bake is under way (its staging file exists), then interrupt it.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(partial) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  REQUIRE(kill(pid, SIGINT) == 0);
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  REQUIRE(WIFEXITED(status));
+  REQUIRE(WEXITSTATUS(status) == 130);
+  REQUIRE_FALSE(fs::exists(out));
+  REQUIRE(fs::exists(partial));
+  const auto r = run_command({bake(), "simulate", scene.string(), "-o", out, "-q", "--resume"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  REQUIRE(np::clip::read_clip(out).frame_count() == 840);
 }
 
 TEST_CASE("bake simulate: --resume refuses a changed scene with exit 2") {
