@@ -1,16 +1,31 @@
-// Placeholder until the 'render' subcommand lands: it exists so the CLI builds; it does nothing.
+// `bake render clip.h5 -o ATLASDIR [--frame-size PX] [--preview FILE.mp4]` (bake/render/render_job.hpp).
 #include <iostream>
+#include <memory>
 
+#include "atlas/exit_codes.hpp"
 #include "bake/cli/command.hpp"
+#include "bake/render/render_job.hpp"
 
 namespace np::bake {
 
 void add_render_command(CLI::App& app, CommonOptions& common, CommandTable& table) {
-  CLI::App* sub = app.add_subcommand("render", "(not built yet)");
+  auto job = std::make_shared<render::RenderJob>();
+  CLI::App* sub = app.add_subcommand(
+      "render",
+      "Render a clip (clip.h5) into a looping texture atlas: shaded RGBA colour, normal and height pages "
+      "plus atlas.json (docs/atlas-format.md). The atlas appears only when complete.");
+  sub->add_option("clip", job->clip, "The clip to render (written by 'bake simulate')")->required();
+  sub->add_option("-o,--out", job->out, "Atlas directory to write (replaced whole if it exists)")->required();
+  sub->add_option("--frame-size", job->frame_size_px,
+                  "Side of one square frame in px: positive and even (default: the scene's render.frame_size_px)");
+  sub->add_option("--supersample", job->supersample, "n x n samples per pixel, 1..4 (default: the scene's render.supersample)");
+  sub->add_option("--threads", job->threads, "Worker threads (default: all; the atlas is identical for any value)");
+  sub->add_option("--preview", job->preview,
+                  "Also write a preview video (mp4v) here and a contact sheet PNG next to it");
   add_common_options(*sub, common);
-  table[sub] = [] {
-    std::cerr << "bake: error: 'render' is not built yet\n";
-    return 1;
+  table[sub] = [job, &common] {
+    render::run_render(*job, common.progress_mode(), common.quiet, std::cout);
+    return to_int(ExitCode::kOk);
   };
 }
 

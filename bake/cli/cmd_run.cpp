@@ -1,16 +1,61 @@
-// Placeholder until the 'run' subcommand lands: it exists so the CLI builds; it does nothing.
+// `bake run SCENE.yaml -o OUTDIR`: simulate + render + preview in one command:
+// OUTDIR/clip.h5 (+ clip.xmf), OUTDIR/atlas/, OUTDIR/preview.mp4 (+ preview-contact-sheet.png).
+#include <filesystem>
 #include <iostream>
+#include <memory>
+#include <system_error>
 
+#include "atlas/diagnostics.hpp"
+#include "atlas/exit_codes.hpp"
+#include "atlas/staged_path.hpp"
 #include "bake/cli/command.hpp"
+#include "bake/cli/simulate.hpp"
+#include "bake/render/render_job.hpp"
 
 namespace np::bake {
 
 void add_run_command(CLI::App& app, CommonOptions& common, CommandTable& table) {
-  CLI::App* sub = app.add_subcommand("run", "(not built yet)");
+  struct Args {
+    std::string scene;
+    std::string out;
+    bool resume = false;
+    int threads = 0;
+    int frame_size_px = 0;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* sub = app.add_subcommand(
+      "run", "Simulate a scene and render it: OUTDIR/clip.h5, OUTDIR/atlas/ and OUTDIR/preview.mp4");
+  sub->add_option("scene", args->scene, "The scene YAML file")->required();
+  sub->add_option("-o,--out", args->out, "Output directory (created if missing)")->required();
+  sub->add_flag("--resume", args->resume, "Continue the partial clip a killed 'bake run' left in OUTDIR");
+  sub->add_option("--threads", args->threads, "Worker threads (default: all; output is identical for any value)");
+  sub->add_option("--frame-size", args->frame_size_px, "Atlas frame size in px (default: the scene's render.frame_size_px)");
   add_common_options(*sub, common);
-  table[sub] = [] {
-    std::cerr << "bake: error: 'run' is not built yet\n";
-    return 1;
+  table[sub] = [args, &common] {
+    namespace fs = std::filesystem;
+    const fs::path out = fs::absolute(args->out);
+    std::error_code ec;
+    if (!fs::is_directory(out, ec)) {
+      require_writable_parent(out);
+      fs::create_directory(out, ec);
+      if (ec) fail_io(args->out, "cannot create the output directory: " + ec.message(), "check permissions");
+    }
+    SimulateArgs sim;
+    sim.scene = args->scene;
+    sim.out = (out / "clip.h5").string();
+    sim.resume = args->resume;
+    sim.threads = args->threads;
+    const int rc = run_simulate(sim, common);
+    if (rc != to_int(ExitCode::kOk)) return rc;
+
+    render::RenderJob job;
+    job.clip = sim.out;
+    job.out = (out / "atlas").string();
+    job.frame_size_px = args->frame_size_px;
+    job.threads = args->threads;
+    job.preview = (out / "preview.mp4").string();
+    render::run_render(job, common.progress_mode(), common.quiet, std::cout);
+    return to_int(ExitCode::kOk);
   };
 }
 

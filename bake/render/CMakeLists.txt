@@ -7,10 +7,11 @@ add_library(np_render
   capsule_raster.cpp
   frame_renderer.cpp
   preview.cpp
+  render_job.cpp
   sha256.cpp
   transitions.cpp
 )
 target_include_directories(np_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(np_render
-  PUBLIC np_atlas np_atlas_images np_scene opencv_core Threads::Threads
+  PUBLIC np_atlas np_atlas_images np_scene np_clip opencv_core Threads::Threads
   PRIVATE opencv_imgproc opencv_imgcodecs opencv_videoio OpenSSL::Crypto np_warnings)

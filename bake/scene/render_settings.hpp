@@ -13,14 +13,14 @@ namespace np::bake {
 struct RenderSettings {
   int frame_size_px = 256;  ///< side of one square frame, px (positive, even)
   int supersample = 2;      ///< n x n samples per pixel for antialiasing (1..4)
-  std::array<double, 3> noodle_rgb = {0.93, 0.79, 0.46};  ///< base pasta colour, linear 0..1
+  std::array<double, 3> noodle_rgb = {0.88, 0.66, 0.30};  ///< base pasta colour, linear 0..1
   double color_variation = 0.05;                          ///< per-strand +- brightness jitter, 0..0.5
   std::array<double, 3> light_dir = {-0.4, -0.5, 1.0};    ///< towards the light (normalised on use)
-  double ambient = 0.30;    ///< ambient term, 0..1
-  double diffuse = 0.75;    ///< Lambert term, 0..2
-  double specular = 0.45;   ///< Blinn-Phong specular strength, 0..2
-  double shininess = 48.0;  ///< Blinn-Phong exponent, > 0
-  double occlusion = 0.55;  ///< darkening where strands lie under others, 0..1
+  double ambient = 0.22;    ///< ambient term, 0..1
+  double diffuse = 0.70;    ///< Lambert term, 0..2
+  double specular = 0.60;   ///< Blinn-Phong specular strength, 0..2
+  double shininess = 40.0;  ///< Blinn-Phong exponent, > 0
+  double occlusion = 0.60;  ///< darkening where strands lie under others, 0..1
 };
 
 /// Reads a `render:` mapping; problems go to the reader's diagnostics. Calls `finish()`.

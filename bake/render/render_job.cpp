@@ -1,0 +1,97 @@
+#include "bake/render/render_job.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "atlas/diagnostics.hpp"
+#include "atlas/manifest_images.hpp"
+#include "atlas/staged_path.hpp"
+#include "bake/clip/clip_io.hpp"
+#include "bake/render/atlas_writer.hpp"
+#include "bake/render/sha256.hpp"
+#include "bake/scene/render_settings.hpp"
+
+namespace fs = std::filesystem;
+
+namespace np::render {
+namespace {
+
+void check_frame_size(int px) {
+  if (px <= 0 || px % 2 != 0) {
+    fail_input("", "--frame-size", "frame size " + std::to_string(px) + " px is not a positive even number",
+               "give an even number of pixels such as " + std::to_string(px <= 0 ? 256 : px + 1));
+  }
+  if (px > atlas::kMaxPagePx) {
+    fail_input("", "--frame-size", "frame size " + std::to_string(px) + " px does not fit a page of at most " +
+                                       std::to_string(atlas::kMaxPagePx) + " px",
+               "use a frame size of at most " + std::to_string(atlas::kMaxPagePx));
+  }
+}
+
+}  // namespace
+
+RenderReport run_render(const RenderJob& job, ProgressMode progress, bool quiet, std::ostream& summary) {
+  const auto start = std::chrono::steady_clock::now();
+  if (job.frame_size_px != 0) check_frame_size(job.frame_size_px);
+  if (job.out.empty()) fail_input("", "-o", "no output directory given", "pass -o ATLASDIR");
+  const fs::path out = fs::absolute(job.out);
+  require_writable_parent(out);
+  if (!job.preview.empty()) require_writable_parent(fs::absolute(job.preview));
+
+  const clip::Clip clip = clip::read_clip(job.clip);
+  if (clip.frame_count() == 0) {
+    fail_input(job.clip, "/frames/time_s", "the clip has no frames", "bake it again with a positive scene.duration_s");
+  }
+  Diagnostics diag;
+  const bake::RenderSettings settings = bake::render_settings_from_scene_text(clip.scene_yaml, job.clip, diag);
+  if (!diag.empty()) {
+    Diagnostic d = diag.items().front();
+    d.message = "the scene stored in the clip has a bad render section: " + d.message;
+    throw UserError(ExitCode::kBadInput, d);
+  }
+
+  AtlasOptions options;
+  options.frame_size_px = job.frame_size_px != 0 ? job.frame_size_px : settings.frame_size_px;
+  options.supersample = job.supersample != 0 ? job.supersample : settings.supersample;
+  options.threads = job.threads > 0 ? job.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.source_clip = fs::path(job.clip).filename().string();
+  options.source_sha256 = sha256_file(job.clip);
+
+  RenderReport report;
+  report.manifest = write_atlas(clip, settings, options, out, progress);
+  if (!job.preview.empty()) {
+    const atlas::LoadedAtlas loaded = atlas::load_atlas(out);
+    report.preview = write_preview(loaded, job.preview);
+    if (!report.preview.warning.empty()) std::cerr << "bake: " << report.preview.warning << '\n';
+  }
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const atlas::Manifest& m = report.manifest;
+  if (progress == ProgressMode::kJson) {
+    nlohmann::json done = {{"event", "done"},
+                           {"command", "render"},
+                           {"atlas", out.string()},
+                           {"frames", m.frame_count},
+                           {"frame_size_px", m.frame_width_px},
+                           {"pages", m.pages.size()},
+                           {"transitions", m.transitions.size()},
+                           {"wall_s", report.wall_s}};
+    if (!report.preview.video.empty()) done["preview"] = report.preview.video.string();
+    if (!report.preview.contact_sheet.empty()) done["contact_sheet"] = report.preview.contact_sheet.string();
+    summary << done.dump() << '\n';
+  } else if (!quiet) {
+    summary << "atlas: " << job.out << ": " << m.frame_count << " frames of " << m.frame_width_px << " px ("
+            << options.supersample << "x" << options.supersample << " supersampled) on " << m.pages.size()
+            << (m.pages.size() == 1 ? " page" : " pages") << ", " << m.transitions.size() << " transitions, "
+            << report.wall_s << " s\n";
+    if (!report.preview.video.empty()) summary << "preview: " << report.preview.video.string() << '\n';
+    if (!report.preview.contact_sheet.empty()) summary << "contact sheet: " << report.preview.contact_sheet.string() << '\n';
+  }
+  return report;
+}
+
+}  // namespace np::render
