@@ -2,6 +2,50 @@
 # The app sections (atlas, display, input, kiosk, view) belong to player-app; the `model:`
 # section below belongs to player-model (docs/player-model.md documents every key).
 
+# --- app: the kiosk program (player-app; docs/player.md documents every key) ---
+atlas: ../data/atlas                # relative to this file; `player --atlas DIR` overrides
+display:
+  fullscreen: true
+  display: 0                        # monitor index
+  width_px: 1280                    # window size when not fullscreen, and headless frame size
+  height_px: 720
+  vsync: true
+  fps: 60                           # model step rate; --record writes dt_s = 1/fps
+input:
+  backends: wiimote, controller, keyboard   # in order of preference; the keyboard always works
+  imu_timeout_s: 0.5                # a controller silent this long hands the pan to the keyboard
+  wiimote:
+    accel_counts_per_g: 100         # hid-wiimote accelerometer counts per g
+    accel_zero_counts: [0, 0, 0]
+    gyro_counts_per_deg_s: 20       # MotionPlus counts per deg/s
+    gyro_sign: [1, 1, 1]
+    mp_normalization: [0, 0, 0]     # xwii_iface_set_mp_normalization zero offsets (raw counts)
+    mp_calibration_factor: 0        # 0: no runtime recalibration by the library
+    rescan_s: 2.0                   # look for a remote this often while none is connected
+  filter:                           # tilt fusion (complementary filter)
+    accel_gain_per_s: 2.0
+    accel_only_tau_s: 0.08
+    gravity_band: 0.12
+    rest_rate_rad_s: 0.06
+    rest_time_s: 0.5
+    bias_gain_per_s: 1.0
+    yaw_return_per_s: 0.5
+  keyboard:
+    max_tilt_deg: 30
+    tilt_rate_deg_s: 90
+    shake_hz: 3
+    shake_accel_m_s2: 12
+kiosk:
+  idle_s: 90                        # no input this long -> attract mode (0 = never)
+  attract_trace: ../data/traces/stir.trace
+  reset_key: r                      # keyboard reset
+  reset_button: home                # Wii Remote reset
+view:                               # linear RGB in [0, 1]
+  background: [0.09, 0.10, 0.13]
+  food_base: [0.80, 0.62, 0.30]
+  pan_floor: [0.30, 0.30, 0.32]
+  pan_wall: [0.42, 0.42, 0.45]
+
 # --- model: the solid-group heightfield model (SPEC B) and noodle clock (SPEC C2-C4) ---
 model:
   surface: half_elliptic_cylinder   # or half_ellipsoid (SPEC B3 / B4)
@@ -21,7 +65,7 @@ model:
     gravity_m_s2: 9.81
   cylinder:                         # SPEC B3 [2.3]-[2.14]
     t1_m: 0.06                      # T_1
-    t2_per_m2: 300.0                # T_2
+    t2_per_m2: 500.0                # T_2
     t2p_m_per_n: 0.004              # T'_2
     mu_n: 0.2                       # mu (static threshold, also for B4 and B7)
     mu_kinetic: 0.02                # mu'

@@ -163,6 +163,9 @@ struct Hasher {
 
 }  // namespace
 
+// A new State field must be hashed below (and compared in the determinism tests).
+static_assert(sizeof(void*) != 8 || sizeof(State) == 320, "State changed: update state_hash");
+
 std::uint64_t state_hash(const State& s) {
   Hasher h;
   h.value(s.step);

@@ -116,3 +116,23 @@ TEST_CASE("model config: the shipped kiosk.yaml's model section loads", "[config
   REQUIRE(cfg);
   REQUIRE(food::compile_model(*cfg).cell_count() == 317);
 }
+
+TEST_CASE("model config: kiosk.yaml's model section spells out exactly the defaults", "[config]") {
+  Diagnostics diag;
+  const auto cfg = config::load_model_config(std::string(NP_SOURCE_DIR) + "/configs/kiosk.yaml", diag);
+  REQUIRE(cfg);
+  const food::Model a = food::compile_model(*cfg), b = food::compile_model(food::ModelConfig{});
+  food::State sa = food::initial_state(a), sb = food::initial_state(b);
+  food::Scratch ca = food::make_scratch(a), cb = food::make_scratch(b);
+  food::Stats st;
+  food::PanMotion motion;
+  motion.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()));
+  food::SpatulaInput sp;
+  for (int k = 0; k < 200; ++k) {
+    sp.active = k > 100;
+    sp.position_m = Eigen::Vector3d(0.0, -0.1 + 0.001 * k, 0.0);
+    food::step(a, sa, ca, st, motion, sp);
+    food::step(b, sb, cb, st, motion, sp);
+  }
+  REQUIRE(food::state_hash(sa) == food::state_hash(sb));
+}
