@@ -378,7 +378,13 @@ ClipWriter ClipWriter::resume(const std::filesystem::path& path) {
   h.scene_yaml = h5::read_attr_string(f, "scene_yaml").value_or("");
   h.seed = h5::read_attr_uint(f, "seed").value_or(0);
   h.fps = h5::read_attr_double(f, "fps").value_or(0.0);
+  if (H5Lexists(f, "pan", H5P_DEFAULT) > 0) {
+    h5::Id pan = h5::group(H5Gopen2(f, "/pan", H5P_DEFAULT));
+    h.pan_radius_m = pan ? h5::read_attr_double(pan.get(), "radius_m").value_or(0.0) : 0.0;
+    h.wall_height_m = pan ? h5::read_attr_double(pan.get(), "wall_height_m").value_or(0.0) : 0.0;
+  }
   impl->open_frame_datasets();
+  h.tool_radius_m = h5::read_attr_double(impl->tools.get(), "radius_m").value_or(0.0);
   Checkpoint cp = read_checkpoint_group(path, f);
   for (h5::Id* id : {&impl->time, &impl->positions, &impl->tools, &impl->centroid, &impl->contacts,
                      &impl->kinetic_energy, &impl->max_strain, &impl->interpenetrations}) {
@@ -400,6 +406,13 @@ ClipWriter ClipWriter::resume(const std::filesystem::path& path) {
     fail_resume(path, "/topology/strand_offsets", "the partial clip is damaged");
   }
   h.tool_count = static_cast<int>(td[1]);
+  h5::Id diameters = h5::dataset(H5Dopen2(f, "/topology/diameter_m", H5P_DEFAULT));
+  h.diameter_m.resize(h.strand_offsets.size() - 1);
+  if (!diameters || h5::dims(diameters.get()) != std::vector<hsize_t>{h.diameter_m.size()} ||
+      (!h.diameter_m.empty() &&
+       H5Dread(diameters.get(), H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, h.diameter_m.data()) < 0)) {
+    fail_resume(path, "/topology/diameter_m", "the partial clip is damaged");
+  }
   impl->frames = cp.frame_count;
   impl->resumed = std::move(cp);
   return ClipWriter(std::move(impl));

@@ -187,6 +187,12 @@ TEST_CASE("resume drops frames after the last checkpoint and continues identical
   REQUIRE(got.find("step")->u64 == std::vector<std::uint64_t>{42});
   REQUIRE(w.header().strand_offsets == c.strand_offsets);
   REQUIRE(w.header().scene_yaml == c.scene_yaml);
+  REQUIRE(w.header().diameter_m == c.diameter_m);
+  REQUIRE(w.header().pan_radius_m == c.pan_radius_m);
+  REQUIRE(w.header().wall_height_m == c.wall_height_m);
+  REQUIRE(w.header().tool_radius_m == c.tool_radius_m);
+  REQUIRE(w.header().tool_count == 2);
+  REQUIRE(w.header().seed == c.seed);
   for (int f = 3; f < 6; ++f) w.append(frame_of(c, f));
   w.finalize();
   require_equal(c, np::clip::read_clip(path.string()));
