@@ -16,14 +16,19 @@ void add_render_command(CLI::App& app, CommonOptions& common, CommandTable& tabl
       "plus atlas.json (docs/atlas-format.md). The atlas appears only when complete.");
   sub->add_option("clip", job->clip, "The clip to render (written by 'bake simulate')")->required();
   sub->add_option("-o,--out", job->out, "Atlas directory to write (replaced whole if it exists)")->required();
-  sub->add_option("--frame-size", job->frame_size_px,
-                  "Side of one square frame in px: positive and even (default: the scene's render.frame_size_px)");
-  sub->add_option("--supersample", job->supersample, "n x n samples per pixel, 1..4 (default: the scene's render.supersample)");
+  auto frame_size = std::make_shared<int>(0);
+  auto supersample = std::make_shared<int>(0);
+  CLI::Option* frame_size_opt = sub->add_option(
+      "--frame-size", *frame_size, "Side of one square frame in px: positive and even (default: the scene's render.frame_size_px)");
+  CLI::Option* supersample_opt =
+      sub->add_option("--supersample", *supersample, "n x n samples per pixel, 1..4 (default: the scene's render.supersample)");
   sub->add_option("--threads", job->threads, "Worker threads (default: all; the atlas is identical for any value)");
   sub->add_option("--preview", job->preview,
                   "Also write a preview video (mp4v) here and a contact sheet PNG next to it");
   add_common_options(*sub, common);
-  table[sub] = [job, &common] {
+  table[sub] = [job, &common, frame_size, supersample, frame_size_opt, supersample_opt] {
+    if (frame_size_opt->count() > 0) job->frame_size_px = *frame_size;
+    if (supersample_opt->count() > 0) job->supersample = *supersample;
     render::run_render(*job, common.progress_mode(), common.quiet, std::cout);
     return to_int(ExitCode::kOk);
   };

@@ -36,7 +36,10 @@ void check_frame_size(int px) {
 
 RenderReport run_render(const RenderJob& job, ProgressMode progress, bool quiet, std::ostream& summary) {
   const auto start = std::chrono::steady_clock::now();
-  if (job.frame_size_px != 0) check_frame_size(job.frame_size_px);
+  if (job.frame_size_px) check_frame_size(*job.frame_size_px);
+  if (job.supersample && (*job.supersample < 1 || *job.supersample > 4)) {
+    fail_input("", "--supersample", std::to_string(*job.supersample) + " is outside 1..4", "use 1, 2, 3 or 4");
+  }
   if (job.out.empty()) fail_input("", "-o", "no output directory given", "pass -o ATLASDIR");
   const fs::path out = fs::absolute(job.out);
   require_writable_parent(out);
@@ -55,8 +58,8 @@ RenderReport run_render(const RenderJob& job, ProgressMode progress, bool quiet,
   }
 
   AtlasOptions options;
-  options.frame_size_px = job.frame_size_px != 0 ? job.frame_size_px : settings.frame_size_px;
-  options.supersample = job.supersample != 0 ? job.supersample : settings.supersample;
+  options.frame_size_px = job.frame_size_px.value_or(settings.frame_size_px);
+  options.supersample = job.supersample.value_or(settings.supersample);
   options.threads = job.threads > 0 ? job.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.source_clip = fs::path(job.clip).filename().string();
   options.source_sha256 = sha256_file(job.clip);

@@ -11,6 +11,7 @@
 ///   4. with a preview path, reads the atlas back and writes the video + contact sheet.
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 
 #include "atlas/manifest.hpp"
@@ -22,8 +23,8 @@ namespace np::render {
 struct RenderJob {
   std::string clip;         ///< clip.h5 to render
   std::string out;          ///< atlas directory to write (replaced whole if it exists)
-  int frame_size_px = 0;    ///< 0: the scene's render.frame_size_px
-  int supersample = 0;      ///< 0: the scene's render.supersample
+  std::optional<int> frame_size_px;  ///< absent: the scene's render.frame_size_px
+  std::optional<int> supersample;    ///< absent: the scene's render.supersample
   int threads = 0;          ///< 0: all hardware threads (output is identical for any value)
   std::string preview;      ///< preview video path; "" for none
 };

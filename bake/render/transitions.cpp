@@ -78,7 +78,7 @@ double transition_cost(const StateFeatures& f, int a, int b) {
 std::vector<atlas::Transition> find_transitions(const clip::Clip& clip, const TransitionOptions& options) {
   std::vector<atlas::Transition> table;
   const int frames = clip.frame_count();
-  if (frames < 2 || clip.mass_count() == 0) return table;
+  if (frames < 2 || clip.mass_count() == 0 || options.per_frame <= 0) return table;
   const StateFeatures f = state_features(clip, options.velocity_weight_frames);
   const int gap = options.min_gap_frames > 0 ? options.min_gap_frames : auto_min_gap_frames(clip.fps);
   std::vector<atlas::Transition> row;

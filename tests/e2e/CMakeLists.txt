@@ -6,3 +6,9 @@ np_add_test(np_e2e_simulate_tests
   SOURCES simulate_cli_test.cpp
   LIBS np_clip hdf5::hdf5 nlohmann_json::nlohmann_json)
 add_dependencies(np_e2e_simulate_tests bake)
+
+# bake render / info / run (render)
+np_add_test(np_e2e_render_tests
+  SOURCES render_cli_test.cpp
+  LIBS np_clip np_atlas nlohmann_json::nlohmann_json)
+add_dependencies(np_e2e_render_tests bake)
