@@ -27,6 +27,51 @@ inline void apply(Eigen::Matrix3Xd& q, Eigen::Index i, double s, double w, const
 
 inline double weight(double w, double s) { return w * ((1.0 - s) * (1.0 - s) + s * s); }
 
+// Per-mass inverse masses of a contact, with pins: a mass that the floor, the wall or a tool
+// holds cannot move the way this contact would push it (into that obstacle), so the whole
+// correction goes to the other side. Without this the pan projection, or the tool, undoes half
+// of every correction next to it, and noodles squeezed there sink into each other.
+struct Weights {
+  double a0, a1, b0, b1;
+  double sum(double s, double t) const {
+    return a0 * (1.0 - s) * (1.0 - s) + a1 * s * s + b0 * (1.0 - t) * (1.0 - t) + b1 * t * t;
+  }
+};
+
+inline Weights contact_weights(double w, std::uint8_t pinned) {
+  return {pinned & 1 ? 0.0 : w, pinned & 2 ? 0.0 : w, pinned & 4 ? 0.0 : w, pinned & 8 ? 0.0 : w};
+}
+
+// True when pushing mass i along unit d drives it mostly (within 60 degrees) into the floor,
+// the wall or a holding tool; a glancing push is left to the obstacle's own projection.
+inline bool held_against(const Model& m, const State& st, const Scratch::Impl& w, Eigen::Index i,
+                         const Eigen::Vector3d& d) {
+  constexpr double kCos = 0.5;
+  const double slack = 0.05 * m.contact_distance_m;
+  if (d.z() < -kCos && st.x(2, i) <= m.noodle_radius_m + slack) return true;
+  const double rho = std::hypot(st.x(0, i), st.x(1, i));
+  if (rho >= m.spec.pan.radius_m - m.noodle_radius_m - slack && rho > 0.0 &&
+      d.x() * st.x(0, i) + d.y() * st.x(1, i) > kCos * rho)
+    return true;
+  return d.dot(w.held_n.col(i)) < -kCos;
+}
+
+inline std::uint8_t pins(const Model& m, const State& st, const Scratch::Impl& w, Eigen::Index ia,
+                         Eigen::Index ib, const Eigen::Vector3d& n) {
+  std::uint8_t p = 0;
+  if (held_against(m, st, w, ia, n)) p |= 1;
+  if (held_against(m, st, w, ia + 1, n)) p |= 2;
+  if (held_against(m, st, w, ib, -n)) p |= 4;
+  if (held_against(m, st, w, ib + 1, -n)) p |= 8;
+  return p;
+}
+
+inline void apply2(Eigen::Matrix3Xd& q, Eigen::Index i, double s, double w0, double w1,
+                   const Eigen::Vector3d& dir, double magnitude) {
+  q.col(i) += (w0 * (1.0 - s) * magnitude) * dir;
+  q.col(i + 1) += (w1 * s * magnitude) * dir;
+}
+
 // Restitution below this approach speed is dropped: resting contacts must not jitter.
 inline double rest_threshold(const Model& m) { return 2.0 * m.gravity.norm() * m.h_s; }
 
@@ -48,6 +93,10 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
       c.active = C < 0.0;
       if (!c.active) continue;
       apply(st.x, i, c.s, wi, c.n, -C / weight(wi, c.s));
+      for (Eigen::Index k = i; k <= i + 1; ++k) {
+        if (w.held_n.col(k).isZero()) w.held.push_back(static_cast<std::int32_t>(k));
+        w.held_n.col(k) = c.n;
+      }
       ++active;
     }
   }
@@ -58,12 +107,18 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
       const double C = c.n.dot(lerp(st.x, ia, c.s) - lerp(st.x, ib, c.t)) - D;
       c.active = C < 0.0;
       if (!c.active) continue;
-      const double dl = -C / (weight(wi, c.s) + weight(wi, c.t));
-      apply(st.x, ia, c.s, wi, c.n, dl);
-      apply(st.x, ib, c.t, wi, c.n, -dl);
+      c.pinned = pins(m, st, w, ia, ib, c.n);
+      const Weights wt = contact_weights(wi, c.pinned);
+      const double W = wt.sum(c.s, c.t);
+      if (W <= 0.0) continue;
+      const double dl = -C / W;
+      apply2(st.x, ia, c.s, wt.a0, wt.a1, c.n, dl);
+      apply2(st.x, ib, c.t, wt.b0, wt.b1, c.n, -dl);
       ++active;
     }
   }
+  for (std::int32_t k : w.held) w.held_n.col(k).setZero();
+  w.held.clear();
   w.last_contacts = std::max(w.last_contacts, active);
 }
 
@@ -72,36 +127,40 @@ void impulse_velocities(const Model& m, State& st, Scratch::Impl& w) {
   const double mu = m.spec.contact.friction;
   const double wi = m.inv_mass;
   const double thr = rest_threshold(m);
-  // Sets the relative normal velocity of a contact to its target and applies friction.
-  auto resolve = [&](Eigen::Index ia, double s, double wa, Eigen::Index ib, double t, double wb,
-                     const Eigen::Vector3d& n, double vn_pre, const Eigen::Vector3d& v_other) {
-    const Eigen::Vector3d vb = wb > 0.0 ? lerp(st.v, ib, t) : v_other;
+  // Sets the relative normal velocity of a contact to its target and applies friction. `wt`
+  // holds the four masses' inverse masses (0 for a tool's side, or a pinned mass).
+  auto resolve = [&](Eigen::Index ia, double s, Eigen::Index ib, double t, const Weights& wt,
+                     const Eigen::Vector3d& n, double vn_pre, const Eigen::Vector3d* v_tool) {
+    const Eigen::Vector3d vb = v_tool ? *v_tool : lerp(st.v, ib, t);
     const Eigen::Vector3d vrel = lerp(st.v, ia, s) - vb;
     const double vn = n.dot(vrel);
     const double target = vn_pre < -thr ? -e * vn_pre : 0.0;
-    const double W = weight(wa, s) + (wb > 0.0 ? weight(wb, t) : 0.0);
+    const double W = wt.sum(s, t);
+    if (W <= 0.0) return;
     const double pn = (target - vn) / W;
-    apply(st.v, ia, s, wa, n, pn);
-    if (wb > 0.0) apply(st.v, ib, t, wb, n, -pn);
+    apply2(st.v, ia, s, wt.a0, wt.a1, n, pn);
+    if (!v_tool) apply2(st.v, ib, t, wt.b0, wt.b1, n, -pn);
     const Eigen::Vector3d vt = vrel - vn * n;
     const double vt_len = vt.norm();
     const double dvn = std::max(target - vn_pre, 0.0);
     if (vt_len <= 1e-12 || mu <= 0.0 || dvn <= 0.0) return;
     const double dvt = std::min(vt_len, mu * dvn);
     const Eigen::Vector3d dir = -vt / vt_len;
-    apply(st.v, ia, s, wa, dir, dvt / W);
-    if (wb > 0.0) apply(st.v, ib, t, wb, dir, -dvt / W);
+    apply2(st.v, ia, s, wt.a0, wt.a1, dir, dvt / W);
+    if (!v_tool) apply2(st.v, ib, t, wt.b0, wt.b1, dir, -dvt / W);
   };
   for (auto& wb : w.workers)
     for (const Contact& c : wb.contacts)
       if (c.active)
-        resolve(m.seg_mass[uz(c.a)], c.s, wi, m.seg_mass[uz(c.b)], c.t, wi, c.n, c.vn_pre, Eigen::Vector3d::Zero());
+        resolve(m.seg_mass[uz(c.a)], c.s, m.seg_mass[uz(c.b)], c.t, contact_weights(wi, c.pinned), c.n, c.vn_pre,
+                nullptr);
+  const Weights tool_side{wi, wi, 0.0, 0.0};
   for (auto& wb : w.workers)
     for (const ToolContact& c : wb.tool_contacts)
       if (c.active) {
+        // The tool is the other body, of infinite mass, moving at its path velocity.
         const Eigen::Vector3d vt = (st.tool.col(c.tool) - w.tool_prev.col(c.tool)) / m.h_s;
-        // The tool's normal velocity enters vn_pre already; its velocity is the "other" body.
-        resolve(m.seg_mass[uz(c.seg)], c.s, wi, 0, 0.0, 0.0, c.n, c.vn_pre, vt);
+        resolve(m.seg_mass[uz(c.seg)], c.s, 0, 0.0, tool_side, c.n, c.vn_pre, &vt);
       }
 }
 

@@ -122,7 +122,10 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   lambda_bend.assign(G, 0.0);
   pan_flags.assign(uz(P), 0);
   touched.assign(uz(P), 0);
+  held_n = Eigen::Matrix3Xd::Zero(3, P);
+  held.reserve(4096);
   aabb.resize(G);
+  sphere.resize(G);
   grid.range.resize(G);
   grid.entry_begin.resize(G + 1);
   const std::size_t entries = std::max<std::size_t>(8 * G, 1024);

@@ -30,11 +30,25 @@ inline Eigen::Vector3d safe_normal(const Eigen::Vector3d& delta, double dist, co
 void narrow_phase(const Model& m, const State& st, Scratch::Impl& w) {
   const double D = m.contact_distance_m;
   const bool thesis = m.spec.contact.model == ContactModel::kThesis;
+  // Bounding spheres: a cheap reject before the closest points.
+  w.pool.run(m.segments, [&](int, std::int64_t b, std::int64_t e) {
+    for (auto g = b; g < e; ++g) {
+      const Eigen::Index i = m.seg_mass[uz(g)];
+      const Eigen::Vector3d mid = 0.5 * (w.x_prev.col(i) + w.x_prev.col(i + 1));
+      const double half = 0.5 * (w.x_prev.col(i + 1) - w.x_prev.col(i)).norm();
+      w.sphere[uz(g)] = {mid.x(), mid.y(), mid.z(), half + travel(w, st, i)};
+    }
+  }, 512);
   for (auto& wb : w.workers) wb.contacts.clear();
   w.pool.run(static_cast<std::int64_t>(w.pairs.size()), [&](int worker, std::int64_t b, std::int64_t e) {
     auto& list = w.workers[uz(worker)].contacts;
     for (auto k = b; k < e; ++k) {
       const SegmentPair pr = w.pairs[uz(k)];
+      const auto& sa = w.sphere[uz(pr.a)];
+      const auto& sb = w.sphere[uz(pr.b)];
+      const double reach = sa[3] + sb[3] + 1.1 * D;
+      const double dx = sa[0] - sb[0], dy = sa[1] - sb[1], dz = sa[2] - sb[2];
+      if (dx * dx + dy * dy + dz * dz >= reach * reach) continue;
       const Eigen::Index ia = m.seg_mass[uz(pr.a)];
       const Eigen::Index ib = m.seg_mass[uz(pr.b)];
       const SegmentClosest c0 = closest_points(w.x_prev.col(ia), w.x_prev.col(ia + 1), w.x_prev.col(ib),

@@ -38,6 +38,7 @@ struct Contact {
   double d1 = 0.0;        ///< m, closest distance at the predicted positions, d(t+dt) of [3.4]
   double vn_pre = 0.0;    ///< m/s, n . (v_a - v_b) before the response
   bool active = false;    ///< the response acted on this contact
+  std::uint8_t pinned = 0;///< bits a0, a1, b0, b1: masses the floor holds against this contact
 };
 
 /// A noodle-tool contact of one substep (the tool has infinite mass, SPEC A5).
@@ -87,8 +88,14 @@ struct Scratch::Impl {
   std::vector<double> lambda_bend;     ///< [G]
   std::vector<std::uint8_t> pan_flags; ///< [P] bit 0: on the floor, bit 1: on the wall
   std::vector<std::uint8_t> touched;   ///< [P] thesis response re-derived this mass
+  Eigen::Matrix3Xd held_n;             ///< [3 x P] unit normal of a tool holding the mass this
+                                       ///< substep (from the tool towards it), else zero
+  std::vector<std::int32_t> held;      ///< masses with a non-zero held_n, to clear them
 
   std::vector<Aabb> aabb;              ///< [G]
+  /// Per-segment bounding spheres of one substep: midpoint at x_prev (xyz), radius (half the
+  /// length) plus how far the segment's masses move this substep, m. [G x 4]
+  std::vector<std::array<double, 4>> sphere;
   GridScratch grid;
   std::vector<WorkerBuffers> workers;  ///< [threads]
   std::vector<SegmentPair> pairs;      ///< this step's candidate pairs, sorted

@@ -8,16 +8,14 @@
 
 namespace np::sim {
 
-std::int32_t count_interpenetrations(const Model& m, const State& st, Scratch::Impl& w) {
-  // Tight boxes grown by D/4 overlap exactly when the axes may be closer than D/2.
+std::int32_t count_interpenetrations(const Model& m, const State& st, Scratch::Impl& w,
+                                     const std::vector<SegmentPair>& pairs) {
   const double half_d = 0.5 * m.contact_distance_m;
-  compute_aabbs(m, st.x, nullptr, 0.0, 0.5 * half_d, w);
-  find_pairs(m, w, w.stat_pairs);
   for (auto& wb : w.workers) wb.count = 0;
-  w.pool.run(static_cast<std::int64_t>(w.stat_pairs.size()), [&](int worker, std::int64_t b, std::int64_t e) {
+  w.pool.run(static_cast<std::int64_t>(pairs.size()), [&](int worker, std::int64_t b, std::int64_t e) {
     std::int64_t n = 0;
     for (auto k = b; k < e; ++k) {
-      const SegmentPair p = w.stat_pairs[uz(k)];
+      const SegmentPair p = pairs[uz(k)];
       const Eigen::Index ia = m.seg_mass[uz(p.a)];
       const Eigen::Index ib = m.seg_mass[uz(p.b)];
       const SegmentClosest c = closest_points(st.x.col(ia), st.x.col(ia + 1), st.x.col(ib), st.x.col(ib + 1));
@@ -28,6 +26,13 @@ std::int32_t count_interpenetrations(const Model& m, const State& st, Scratch::I
   std::int64_t total = 0;
   for (const auto& wb : w.workers) total += wb.count;
   return static_cast<std::int32_t>(total);
+}
+
+std::int32_t count_interpenetrations_exact(const Model& m, const State& st, Scratch::Impl& w) {
+  // Tight boxes grown by D/4 overlap whenever the axes may be closer than D/2.
+  compute_aabbs(m, st.x, nullptr, 0.0, 0.25 * m.contact_distance_m, w);
+  find_pairs(m, w, w.stat_pairs);
+  return count_interpenetrations(m, st, w, w.stat_pairs);
 }
 
 void compute_stats(const Model& m, const State& st, Scratch::Impl& w, Stats& stats) {
@@ -50,7 +55,9 @@ void compute_stats(const Model& m, const State& st, Scratch::Impl& w, Stats& sta
     strain = std::isnan(s) ? strain : std::max(strain, s);
   }
   stats.max_strain = static_cast<float>(strain);
-  stats.interpenetrations = finite ? count_interpenetrations(m, st, w) : 0;
+  // Over the step's candidate pairs: a pair within D/2 now was within the step's reach at its
+  // start (tests check this equals the exact count from a fresh query).
+  stats.interpenetrations = finite ? count_interpenetrations(m, st, w, w.pairs) : 0;
 }
 
 }  // namespace np::sim

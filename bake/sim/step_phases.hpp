@@ -72,7 +72,11 @@ void pan_velocities(const Model& model, State& state, Scratch::Impl& w);
 
 // ---- stats (stats.cpp) ----
 void compute_stats(const Model& model, const State& state, Scratch::Impl& w, Stats& stats);
-/// Non-adjacent segment pairs whose axes are closer than D/2 (a fresh grid query).
-std::int32_t count_interpenetrations(const Model& model, const State& state, Scratch::Impl& w);
+/// How many of `pairs` have axes closer than D/2 (interpenetrating, SPEC issue 2 item 7).
+std::int32_t count_interpenetrations(const Model& model, const State& state, Scratch::Impl& w,
+                                     const std::vector<SegmentPair>& pairs);
+/// The same over all non-adjacent pairs, from a fresh query on tight boxes (for checks).
+/// Overwrites w.aabb: call it between steps only.
+std::int32_t count_interpenetrations_exact(const Model& model, const State& state, Scratch::Impl& w);
 
 }  // namespace np::sim
