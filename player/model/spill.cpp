@@ -120,19 +120,24 @@ void draw_existence_particles(const Model& model, State& state) {
   const double h = model.cell_size_m;
   const double inv_ref = 1.0 / model.config.spill.existence_reference_height_m;
   int shown = 0;
+  // One 64-bit draw per slot: 20 bits pick the cell (multiply-shift), 16 bits the chance, 14 + 14
+  // bits the jitter. Written unconditionally and kept by advancing `shown`, so a random
+  // visibility costs no branch.
   const auto n64 = static_cast<std::uint64_t>(n);
-  for (std::size_t k = 0; k < state.existence_m.size() && n > 0; ++k) {
-    const std::uint64_t r1 = rng_next(state.rng);
-    const int c = static_cast<int>(((r1 >> 32) * n64) >> 32);  // uniform cell (multiply-shift)
-    const double u = static_cast<double>(r1 & 0xFFFFFFFFull) * 0x1.0p-32;
+  const std::size_t slots = n > 0 ? state.existence_m.size() : 0;
+  const std::uint64_t base = state.rng;
+  state.rng += slots * kRngGamma;  // the same stream as `slots` calls of rng_next
+  for (std::size_t k = 0; k < slots; ++k) {
+    const std::uint64_t r = rng_mix(base + (k + 1) * kRngGamma);
+    const int c = static_cast<int>((((r >> 44) & 0xFFFFFull) * n64) >> 20);
+    const double u = static_cast<double>((r >> 28) & 0xFFFFull) * 0x1.0p-16;
+    const double jx = static_cast<double>((r >> 14) & 0x3FFFull) * 0x1.0p-14 - 0.5;
+    const double jy = static_cast<double>(r & 0x3FFFull) * 0x1.0p-14 - 0.5;
     const double f = state.height_m[c];
-    if (!(u < f * inv_ref)) continue;
-    const std::uint64_t r2 = rng_next(state.rng);
-    const double jx = static_cast<double>(r2 >> 32) * 0x1.0p-32 - 0.5;
-    const double jy = static_cast<double>(r2 & 0xFFFFFFFFull) * 0x1.0p-32 - 0.5;
     const Eigen::Vector2d& m = model.position_m[c];
-    state.existence_m[shown++] = Eigen::Vector3f(static_cast<float>(m.x() + jx * h), static_cast<float>(m.y() + jy * h),
-                                                 static_cast<float>(f));
+    state.existence_m[shown] = Eigen::Vector3f(static_cast<float>(m.x() + jx * h), static_cast<float>(m.y() + jy * h),
+                                               static_cast<float>(f));
+    shown += (u < f * inv_ref) ? 1 : 0;
   }
   state.existence_visible = shown;
 }

@@ -12,8 +12,16 @@ namespace np::food::detail {
 
 /// SplitMix64 (Steele, Lea, Flood 2014): tiny, fast, and ours, so results do not depend on the
 /// standard library's distributions.
+inline constexpr std::uint64_t kRngGamma = 0x9E3779B97F4A7C15ull;
+/// SplitMix64's output function: the k-th draw after state s is rng_mix(s + k * kRngGamma), so
+/// many draws can be computed independently (no loop-carried dependency).
+inline std::uint64_t rng_mix(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
 inline std::uint64_t rng_next(std::uint64_t& s) {
-  std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
+  std::uint64_t z = (s += kRngGamma);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);

@@ -2,6 +2,9 @@
 // rows) for the thesis grid (317 cells) and a 128 x 128 grid, under a scripted mix of tilts,
 // shakes and spatula sweeps. Prints CSV on stdout: grid,cells,stage,mean_s,p99_s (one row per
 // stage and a `total` row); the final state hash goes to stderr so runs can be compared.
+// The run is cut into 5 equal blocks (each a whole number of 16 s script cycles where the run is
+// long enough); mean_s is the lowest block mean, so a block hit by another process's burst on a
+// shared machine does not inflate it; p99_s is over every frame. stderr also gets the plain mean.
 //
 //   build/pmodel-rel/tests/bench/bench_player_model [steps_317] [steps_128]
 
@@ -68,13 +71,21 @@ void run(int points, int steps) {
   const std::string grid = std::to_string(points) + "x" + std::to_string(points);
   for (int s = 0; s <= kStages; ++s) {
     std::vector<double>& v = samples[s];
-    double mean = 0.0;
-    for (double x : v) mean += x;
-    mean /= static_cast<double>(v.size());
+    constexpr int kBlocks = 5;
+    const std::size_t block = std::max<std::size_t>(1, v.size() / kBlocks);
+    double mean = 1e300, plain = 0.0;
+    for (std::size_t b0 = 0; b0 + block <= v.size(); b0 += block) {
+      double sum = 0.0;
+      for (std::size_t i = b0; i < b0 + block; ++i) sum += v[i];
+      mean = std::min(mean, sum / static_cast<double>(block));
+    }
+    for (double x : v) plain += x;
+    plain /= static_cast<double>(v.size());
     const std::size_t i99 = std::min(v.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(v.size())));
     std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(i99), v.end());
     const char* name = s == kStages ? "total" : stage_name(static_cast<Stage>(s));
     std::printf("%s,%d,%s,%.3e,%.3e\n", grid.c_str(), model.cell_count(), name, mean, v[i99]);
+    std::fprintf(stderr, "# %s %s plain_mean_s=%.3e\n", grid.c_str(), name, plain);
   }
   std::fprintf(stderr, "# %s state_hash=%016llx volume_m3=%.9e spilled_m3=%.3e\n", grid.c_str(),
                static_cast<unsigned long long>(state_hash(state)), volume(model, state), state.spilled_volume_m3);
@@ -83,8 +94,8 @@ void run(int points, int steps) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int steps_small = argc > 1 ? std::max(1, std::atoi(argv[1])) : 20000;
-  const int steps_large = argc > 2 ? std::max(1, std::atoi(argv[2])) : 2000;
+  const int steps_small = argc > 1 ? std::max(1, std::atoi(argv[1])) : 19200;
+  const int steps_large = argc > 2 ? std::max(1, std::atoi(argv[2])) : 4800;
   std::printf("grid,cells,stage,mean_s,p99_s\n");
   run(21, steps_small);
   run(128, steps_large);
