@@ -11,8 +11,8 @@
 namespace np::view {
 
 struct CameraSettings {
-  Eigen::Vector3d eye_m = Eigen::Vector3d(0.0, -0.36, 0.34);  ///< world position, pan floor centre at 0
-  Eigen::Vector3d target_m = Eigen::Vector3d(0.0, 0.015, 0.0);
+  Eigen::Vector3d eye_m = Eigen::Vector3d(0.0, -0.30, 0.42);  ///< world position, pan floor centre at 0
+  Eigen::Vector3d target_m = Eigen::Vector3d(0.0, 0.0, 0.0);
   double fov_y_deg = 42.0;
   double near_m = 0.02;
   double far_m = 3.0;

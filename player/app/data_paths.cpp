@@ -1,0 +1,41 @@
+#include "player/app/data_paths.hpp"
+
+#include <unistd.h>
+
+#include <cstdlib>
+
+#ifndef NP_SOURCE_DATA_DIR
+#define NP_SOURCE_DATA_DIR ""
+#endif
+
+namespace np::app {
+namespace {
+
+std::filesystem::path executable_dir() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::filesystem::path() : exe.parent_path();
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> data_dir_candidates() {
+  std::vector<std::filesystem::path> out;
+  if (const char* env = std::getenv("NP_DATA_DIR"); env != nullptr && *env != '\0') out.emplace_back(env);
+  if (const auto exe = executable_dir(); !exe.empty()) out.push_back(exe.parent_path() / "share" / "noodlepan");
+  if (*NP_SOURCE_DATA_DIR != '\0') out.emplace_back(NP_SOURCE_DATA_DIR);
+  return out;
+}
+
+std::filesystem::path data_dir() {
+  const auto c = data_dir_candidates();
+  for (const auto& p : c) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(p, ec)) return p;
+  }
+  return c.empty() ? std::filesystem::path("data") : c.front();
+}
+
+std::filesystem::path default_atlas_dir() { return data_dir() / "atlas"; }
+
+}  // namespace np::app

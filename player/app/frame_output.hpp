@@ -1,0 +1,49 @@
+#pragma once
+/// \file frame_output.hpp
+/// Where `--headless --out` puts rendered frames: a directory of PNGs (frame_00000.png, ...) or
+/// one video (a path ending in .mp4/.avi/.mkv, through OpenCV's VideoWriter). A video is written
+/// under a hidden staging name and renamed into place when complete, so an interrupted run never
+/// leaves a truncated file under the final name.
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+namespace cv {
+class VideoWriter;
+}
+
+namespace np::app {
+
+class FrameOutput {
+ public:
+  /// Prepares `path` for `width_px` x `height_px` frames at `fps`. Throws np::UserError (exit 3)
+  /// if it cannot be created.
+  FrameOutput(std::filesystem::path path, int width_px, int height_px, double fps);
+  ~FrameOutput();
+  FrameOutput(const FrameOutput&) = delete;
+  FrameOutput& operator=(const FrameOutput&) = delete;
+
+  /// Writes one RGBA8 frame, top row first. Throws np::UserError (exit 3) on a write failure.
+  void write(const std::vector<std::uint8_t>& rgba);
+  /// Finishes the video (rename into place); PNG directories are complete after each write.
+  void finish();
+  bool is_video() const { return video_ != nullptr; }
+  const std::filesystem::path& path() const { return path_; }
+  int frames_written() const { return frames_; }
+
+  /// True when `path` names a video file rather than a PNG directory.
+  static bool names_video(const std::filesystem::path& path);
+
+ private:
+  std::filesystem::path path_;
+  std::filesystem::path temp_;
+  int width_;
+  int height_;
+  int frames_ = 0;
+  std::unique_ptr<cv::VideoWriter> video_;
+  bool finished_ = false;
+};
+
+}  // namespace np::app

@@ -1,0 +1,24 @@
+#pragma once
+/// \file tiny_atlas.hpp
+/// A small, valid noodlepan atlas written by the tests themselves (OpenCV pages + the project's
+/// manifest writer), so player tests run without a baked atlas. Frame k shows yellow noodle
+/// strands turned by k * 360/frame_count degrees on a transparent background, so both the
+/// strands' colour and the frame index are visible in rendered pixels.
+
+#include <filesystem>
+
+namespace np::test {
+
+struct TinyAtlasSpec {
+  int frame_count = 12;
+  int frame_px = 64;       ///< frames are square
+  int cols = 4;            ///< frames per page row
+  int rows = 2;            ///< frame rows per page (so 12 frames = 2 pages)
+  double extent_m = 0.30;  ///< side of the floor square a frame covers
+  double fps = 28.0;
+};
+
+/// Writes the atlas into `dir` (created) and returns `dir`.
+std::filesystem::path write_tiny_atlas(const std::filesystem::path& dir, const TinyAtlasSpec& spec = {});
+
+}  // namespace np::test
