@@ -23,6 +23,9 @@ void add_render_command(CLI::App& app, CommonOptions& common, CommandTable& tabl
   CLI::Option* supersample_opt =
       sub->add_option("--supersample", *supersample, "n x n samples per pixel, 1..4 (default: the scene's render.supersample)");
   sub->add_option("--threads", job->threads, "Worker threads (default: all; the atlas is identical for any value)");
+  sub->add_option("--png-compression", job->png_compression,
+                  "zlib level of the PNG pages, 0 (fastest) to 9 (smallest; for shipped atlases)")
+      ->capture_default_str();
   sub->add_option("--preview", job->preview,
                   "Also write a preview video (mp4v) here and a contact sheet PNG next to it");
   add_common_options(*sub, common);

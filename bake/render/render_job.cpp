@@ -40,6 +40,9 @@ RenderReport run_render(const RenderJob& job, ProgressMode progress, bool quiet,
   if (job.supersample && (*job.supersample < 1 || *job.supersample > 4)) {
     fail_input("", "--supersample", std::to_string(*job.supersample) + " is outside 1..4", "use 1, 2, 3 or 4");
   }
+  if (job.png_compression < 0 || job.png_compression > 9) {
+    fail_input("", "--png-compression", std::to_string(job.png_compression) + " is outside 0..9", "use 0 (fast) to 9 (small)");
+  }
   if (job.out.empty()) fail_input("", "-o", "no output directory given", "pass -o ATLASDIR");
   const fs::path out = fs::absolute(job.out);
   require_writable_parent(out);
@@ -61,6 +64,7 @@ RenderReport run_render(const RenderJob& job, ProgressMode progress, bool quiet,
   options.frame_size_px = job.frame_size_px.value_or(settings.frame_size_px);
   options.supersample = job.supersample.value_or(settings.supersample);
   options.threads = job.threads > 0 ? job.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.png_compression = job.png_compression;
   options.source_clip = fs::path(job.clip).filename().string();
   options.source_sha256 = sha256_file(job.clip);
 

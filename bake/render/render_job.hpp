@@ -27,6 +27,7 @@ struct RenderJob {
   std::optional<int> supersample;    ///< absent: the scene's render.supersample
   int threads = 0;          ///< 0: all hardware threads (output is identical for any value)
   std::string preview;      ///< preview video path; "" for none
+  int png_compression = 3;  ///< zlib level of the PNG pages, 0..9 (9: smallest files, slowest)
 };
 
 /// What a finished job produced.
