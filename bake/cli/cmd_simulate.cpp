@@ -186,6 +186,10 @@ int run_simulate(const SimulateArgs& args, const CommonOptions& common) {
   const Scene& scene = *loaded;
   const fs::path out(args.out);
   require_writable_parent(out);  // exit 3 before any work
+  if (fs::is_directory(out)) {
+    throw UserError(ExitCode::kBadInput, Diagnostic{args.out, 0, 0, "", "is a directory, not a clip file name",
+                                                    "give -o a file name such as " + (out / "clip.h5").string()});
+  }
 
   const std::shared_ptr<const sim::Model> model_ptr = sim::compile_model(scene.model);
   const sim::Model& model = *model_ptr;

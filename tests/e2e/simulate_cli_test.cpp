@@ -246,7 +246,10 @@ TEST_CASE("bake simulate: h5dump and h5py read the clip with no project code") {
 
 TEST_CASE("bake simulate: --threads 1 and --threads 2 give identical datasets") {
   np::test::TempDir dir("e2e-sim");
-  const auto scene = dir.write("s.yaml", tiny_scene());
+  std::string text = tiny_scene();
+  text.replace(text.find("count: 4"), 8, "count: 48");  // enough segments to split across workers
+  text.replace(text.find("radius_m: 0.08"), 14, "radius_m: 0.12");
+  const auto scene = dir.write("s.yaml", text);
   REQUIRE(run_command({bake(), "simulate", scene.string(), "-o", (dir / "a.h5").string(), "-q", "--threads", "1"})
               .exit_code == 0);
   REQUIRE(run_command({bake(), "simulate", scene.string(), "-o", (dir / "b.h5").string(), "-q", "--threads", "2"})
