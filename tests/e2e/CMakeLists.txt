@@ -12,3 +12,11 @@ np_add_test(np_e2e_render_tests
   SOURCES render_cli_test.cpp
   LIBS np_clip np_atlas nlohmann_json::nlohmann_json)
 add_dependencies(np_e2e_render_tests bake)
+
+# player (player-app): headless replays on the tests' tiny atlas
+if(TARGET player)
+  np_add_test(np_e2e_player_tests
+    SOURCES player_cli_test.cpp
+    LIBS np_player_test_fixtures opencv_core opencv_imgcodecs)
+  add_dependencies(np_e2e_player_tests player)
+endif()

@@ -44,7 +44,7 @@ std::filesystem::path write_tiny_atlas(const std::filesystem::path& dir, const T
         const cv::Point2d nrm(-dir.y, dir.x);
         const cv::Point2d a = cv::Point2d(c, c) + nrm * off - dir * (0.45 * spec.frame_px);
         const cv::Point2d b = cv::Point2d(c, c) + nrm * off + dir * (0.45 * spec.frame_px);
-        cv::line(color, origin + cv::Point(a), origin + cv::Point(b), cv::Scalar(90, 215, 245, 255), 3, cv::LINE_8);
+        cv::line(color, origin + cv::Point(a), origin + cv::Point(b), cv::Scalar(180, 238, 245, 255), 3, cv::LINE_8);
       }
     }
     char name[64];

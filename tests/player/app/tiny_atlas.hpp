@@ -1,7 +1,7 @@
 #pragma once
 /// \file tiny_atlas.hpp
 /// A small, valid noodlepan atlas written by the tests themselves (OpenCV pages + the project's
-/// manifest writer), so player tests run without a baked atlas. Frame k shows yellow noodle
+/// manifest writer), so player tests run without a baked atlas. Frame k shows cream noodle
 /// strands turned by k * 360/frame_count degrees on a transparent background, so both the
 /// strands' colour and the frame index are visible in rendered pixels.
 

@@ -1,0 +1,177 @@
+// The real `player` binary, headless, on the tests' tiny atlas: exit codes, one-line errors, and
+// real numbers on the rendered PNGs.
+#include <catch2/catch.hpp>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tests/player/app/tiny_atlas.hpp"
+#include "tests/support/run_command.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace fs = std::filesystem;
+using np::test::run_command;
+
+namespace {
+
+std::string player() { return (np::test::binary_dir() / "player" / "app" / "player").string(); }
+std::string trace(const std::string& name) { return (np::test::source_dir() / "data" / "traces" / (name + ".trace")).string(); }
+
+np::test::CommandResult play(const fs::path& atlas, const std::string& input, int frames, const fs::path& out,
+                             std::vector<std::string> extra = {}) {
+  std::vector<std::string> argv{player(), "--atlas", atlas.string(), "--input", input, "--headless",
+                                "--frames", std::to_string(frames), "--size", "320x240", "--quiet"};
+  if (!out.empty()) {
+    argv.push_back("--out");
+    argv.push_back(out.string());
+  }
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return run_command(argv, 240.0);
+}
+
+// Noodle pixels: the atlas's cream strands (blue/red in [0.55, 0.95]); the food base under them is
+// orange (< 0.5), the pan grey (> 1).
+std::pair<int, int> noodle_pixels_left_right(const fs::path& png) {
+  const cv::Mat img = cv::imread(png.string(), cv::IMREAD_COLOR);
+  REQUIRE_FALSE(img.empty());
+  int left = 0;
+  int right = 0;
+  for (int y = 0; y < img.rows; ++y) {
+    for (int x = 0; x < img.cols; ++x) {
+      const cv::Vec3b p = img.at<cv::Vec3b>(y, x);  // BGR
+      const double r = p[2];
+      const double b = p[0];
+      if (r > 100 && b / r > 0.55 && b / r < 0.95) (x < img.cols / 2 ? left : right)++;
+    }
+  }
+  return {left, right};
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int line_count(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+}  // namespace
+
+TEST_CASE("player --help answers with the CLI", "[e2e][player]") {
+  const auto r = run_command({player(), "--help"}, 30.0);
+  CHECK(r.exit_code == 0);
+  for (const char* opt : {"--atlas", "--config", "--input", "--headless", "--frames", "--out", "--record", "--stats"}) {
+    CHECK(r.out.find(opt) != std::string::npos);
+  }
+}
+
+TEST_CASE("tilt_left gathers the noodles on the left of the pan, tilt_right on the right", "[e2e][player]") {
+  np::test::TempDir dir("player-tilt");
+  const fs::path atlas = np::test::write_tiny_atlas(dir / "atlas");
+  const auto l = play(atlas, "replay:" + trace("tilt_left"), 150, dir / "left");
+  REQUIRE(l.exit_code == 0);
+  const auto r = play(atlas, "replay:" + trace("tilt_right"), 150, dir / "right");
+  REQUIRE(r.exit_code == 0);
+  const auto [ll, lr] = noodle_pixels_left_right(dir / "left" / "frame_00149.png");
+  const auto [rl, rr] = noodle_pixels_left_right(dir / "right" / "frame_00149.png");
+  const auto [l0, r0] = noodle_pixels_left_right(dir / "left" / "frame_00000.png");
+  INFO("start " << l0 << "/" << r0 << ", tilt_left " << ll << "/" << lr << ", tilt_right " << rl << "/" << rr);
+  CHECK(std::abs(l0 - r0) < 0.15 * (l0 + r0));  // level at the start: about even
+  CHECK(ll > 1.3 * lr);
+  CHECK(rr > 1.3 * rl);
+}
+
+TEST_CASE("a replayed trace gives identical frames twice; a recording replays the same", "[e2e][player]") {
+  np::test::TempDir dir("player-det");
+  const fs::path atlas = np::test::write_tiny_atlas(dir / "atlas");
+  REQUIRE(play(atlas, "replay:" + trace("stir"), 40, dir / "a", {"--record", (dir / "rec.trace").string()}).exit_code == 0);
+  REQUIRE(play(atlas, "replay:" + trace("stir"), 40, dir / "b").exit_code == 0);
+  REQUIRE(play(atlas, "replay:" + (dir / "rec.trace").string(), 40, dir / "c").exit_code == 0);
+  int compared = 0;
+  for (int k = 0; k < 40; k += 13) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", k);
+    const std::string a = read_file(dir / "a" / name);
+    REQUIRE_FALSE(a.empty());
+    CHECK(a == read_file(dir / "b" / name));
+    CHECK(a == read_file(dir / "c" / name));
+    ++compared;
+  }
+  CHECK(compared == 4);
+  // The stir moved the spatula, so the frames are not trivially equal.
+  CHECK(read_file(dir / "a" / "frame_00000.png") != read_file(dir / "a" / "frame_00039.png"));
+}
+
+TEST_CASE("a corrupt or missing atlas is exit 2 with one line naming the file", "[e2e][player]") {
+  np::test::TempDir dir("player-atlas");
+  const fs::path good = np::test::write_tiny_atlas(dir / "atlas");
+  const std::string idle = "replay:" + trace("idle");
+
+  const auto missing = play(dir / "nowhere", idle, 2, {});
+  CHECK(missing.exit_code == 2);
+  CHECK(line_count(missing.err) == 1);
+  CHECK(missing.err.find("nowhere") != std::string::npos);
+
+  std::string json = read_file(good / "atlas.json");
+  { std::ofstream(good / "atlas.json", std::ios::trunc) << json.substr(0, json.size() / 2); }
+  const auto truncated = play(good, idle, 2, {});
+  CHECK(truncated.exit_code == 2);
+  CHECK(line_count(truncated.err) == 1);
+  CHECK(truncated.err.find("atlas.json") != std::string::npos);
+
+  { std::ofstream(good / "atlas.json", std::ios::trunc) << json; }
+  { std::ofstream(good / "color-001.png", std::ios::trunc) << "not a png"; }
+  const auto bad_page = play(good, idle, 2, {});
+  CHECK(bad_page.exit_code == 2);
+  CHECK(line_count(bad_page.err) == 1);
+  CHECK(bad_page.err.find("color-001.png") != std::string::npos);
+
+  fs::remove(good / "normal-000.png");
+  const auto no_page = play(good, idle, 2, {});
+  CHECK(no_page.exit_code == 2);
+  CHECK(no_page.err.find("normal-000.png") != std::string::npos);
+}
+
+TEST_CASE("bad arguments, traces and configs are exit 2 with file:line:column", "[e2e][player]") {
+  np::test::TempDir dir("player-args");
+  const fs::path atlas = np::test::write_tiny_atlas(dir / "atlas");
+
+  const auto no_frames = run_command({player(), "--atlas", atlas.string(), "--headless"}, 30.0);
+  CHECK(no_frames.exit_code == 2);
+  CHECK(no_frames.err.find("--frames") != std::string::npos);
+
+  const auto bad_input = run_command({player(), "--input", "joystick"}, 30.0);
+  CHECK(bad_input.exit_code == 2);
+
+  const fs::path bad_trace = dir.write("bad.trace", "noodlepan-trace 1\n0.1 wii_accel 0 0 100\n0.2 wii_gyro 0 zero 0\n");
+  const auto t = play(atlas, "replay:" + bad_trace.string(), 2, {});
+  CHECK(t.exit_code == 2);
+  CHECK(t.err.find("bad.trace:3:16:") != std::string::npos);
+
+  const fs::path cfg = dir.write("kiosk.yaml", "display:\n  fps: 60\n  fulscreen: true\n");
+  const auto c = play(atlas, "replay:" + trace("idle"), 2, {}, {"--config", cfg.string()});
+  CHECK(c.exit_code == 2);
+  CHECK(c.err.find("kiosk.yaml:3:3:") != std::string::npos);
+  CHECK(c.err.find("fullscreen") != std::string::npos);  // did you mean
+  CHECK(line_count(c.err) == 1);
+}
+
+TEST_CASE("--headless --out FILE.mp4 writes a video, --stats prints the stage table", "[e2e][player]") {
+  np::test::TempDir dir("player-mp4");
+  const fs::path atlas = np::test::write_tiny_atlas(dir / "atlas");
+  const auto r = play(atlas, "replay:" + trace("shake"), 30, dir / "shake.mp4", {"--stats"});
+  REQUIRE(r.exit_code == 0);
+  CHECK(fs::file_size(dir / "shake.mp4") > 1000);
+  for (const char* row : {"input", "pan_surface", "tool_surface", "collapse_surface", "apply", "particles", "mapping", "draw",
+                          "present", "fps"}) {
+    CHECK(r.out.find(row) != std::string::npos);
+  }
+  // Nothing but the video is left in the directory (no staging file).
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++entries;
+  CHECK(entries == 2);  // atlas/ and shake.mp4
+}
