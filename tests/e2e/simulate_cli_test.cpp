@@ -101,7 +101,7 @@ void require_same_datasets(const fs::path& a, const fs::path& b) {
 
 }  // namespace
 
-TEST_CASE("bake validate: a good scene prints one summary line, exit 0") {
+TEST_CASE("bake validate: a good scene prints one summary line and exits 0") {
   np::test::TempDir dir("e2e-validate");
   const auto scene = dir.write("s.yaml", tiny_scene());
   const auto r = run_command({bake(), "validate", scene.string()});
@@ -112,7 +112,7 @@ TEST_CASE("bake validate: a good scene prints one summary line, exit 0") {
   REQUIRE(r.out.find("28 frames") != std::string::npos);
 }
 
-TEST_CASE("bake validate: each problem is one line with file:line:column, exit 2") {
+TEST_CASE("bake validate: each problem is one line with file:line:column and exit 2") {
   np::test::TempDir dir("e2e-validate");
   const auto scene = dir.write("s.yaml", tiny_scene("  lenght_m: 0.1\n  damping: -1\n"));
   const auto r = run_command({bake(), "validate", scene.string()});
@@ -257,7 +257,7 @@ TEST_CASE("bake simulate: --threads 1 and --threads 2 give identical datasets") 
   require_same_datasets(dir / "a.h5", dir / "b.h5");
 }
 
-TEST_CASE("bake simulate: interrupted (exit 130, checkpoint) then --resume equals an uninterrupted bake") {
+TEST_CASE("bake simulate: interrupted (exit 130 with a checkpoint) then --resume equals an uninterrupted bake") {
   np::test::TempDir dir("e2e-sim");
   const auto scene = dir.write("s.yaml", tiny_scene());
   REQUIRE(run_command({bake(), "simulate", scene.string(), "-o", (dir / "full.h5").string(), "-q"}).exit_code == 0);
@@ -304,7 +304,7 @@ TEST_CASE("bake simulate: a bake killed without warning resumes from its last pe
   require_same_datasets(dir / "full.h5", out);
 }
 
-TEST_CASE("bake simulate: a real SIGINT writes a checkpoint and exits 130; --resume finishes the clip") {
+TEST_CASE("bake simulate: a real SIGINT writes a checkpoint and exits 130 and --resume finishes the clip") {
   np::test::TempDir dir("e2e-sim");
   std::string text = tiny_scene();
   text.replace(text.find("duration_s: 1.0"), 15, "duration_s: 30.0");  // long enough to be interrupted
@@ -353,7 +353,7 @@ TEST_CASE("bake simulate: --resume refuses a changed scene with exit 2") {
   REQUIRE(fs::exists(dir / ".c.h5.partial"));  // kept: the user may restore the scene
 }
 
-TEST_CASE("bake simulate: a blow-up is exit 1 naming dt and a stable dt, and leaves no clip") {
+TEST_CASE("bake simulate: a blow-up is exit 1 naming dt and a stable dt and leaves no clip") {
   np::test::TempDir dir("e2e-sim");
   std::string s = tiny_scene("  stretch_stiffness: 2000\n  bend_stiffness: 50\n  damping: 0.0\n");
   s.replace(s.find("integrator: xpbd"), 16, "integrator: explicit_euler");
@@ -369,7 +369,7 @@ TEST_CASE("bake simulate: a blow-up is exit 1 naming dt and a stable dt, and lea
   REQUIRE_FALSE(fs::exists(dir / ".c.h5.partial"));
 }
 
-TEST_CASE("bake simulate: JSON-lines progress on a pipe, ending with a done event") {
+TEST_CASE("bake simulate: JSON-lines progress on a pipe ends with a done event") {
   np::test::TempDir dir("e2e-sim");
   const auto scene = dir.write("s.yaml", tiny_scene());
   const auto r = run_command({bake(), "simulate", scene.string(), "-o", (dir / "c.h5").string()});

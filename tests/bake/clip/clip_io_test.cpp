@@ -272,7 +272,7 @@ TEST_CASE("read_clip rejects a foreign HDF5 file and a wrong format version") {
   REQUIRE(std::string(e.what()).find("format_version 2") != std::string::npos);
 }
 
-TEST_CASE("read_clip rejects datasets whose shapes disagree, naming the dataset") {
+TEST_CASE("read_clip rejects datasets whose shapes disagree and names the dataset") {
   np::test::TempDir dir("clip");
   const std::string path = (dir / "c.h5").string();
   np::clip::write_clip(make_clip(2), path);

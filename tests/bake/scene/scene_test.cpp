@@ -213,7 +213,7 @@ TEST_CASE("a tool path that leaves the pan") {
   REQUIRE(contains(d.fix, "0.09 m"));
 }
 
-TEST_CASE("keyframes out of order or outside the pan, each at its own row") {
+TEST_CASE("keyframes out of order or outside the pan are each reported at their own row") {
   Loaded l = load(
       "tools:\n"
       "  - path:\n"
@@ -237,14 +237,14 @@ TEST_CASE("a keyframes path without keyframes") {
   REQUIRE(d.line == 2);
 }
 
-TEST_CASE("xpbd stiffness above 1 is rejected, force-integrator stiffness in N/m is not") {
+TEST_CASE("xpbd stiffness above 1 is rejected but force-integrator stiffness in N/m is not") {
   const np::Diagnostic d = single_error("noodles:\n  stretch_stiffness: 50\n");
   require_at(d, 2, 22, "noodles.stretch_stiffness");
   Loaded ok = load("noodles:\n  stretch_stiffness: 50\nsolver: {integrator: symplectic_euler, dt_s: 0.0001}\n");
   REQUIRE(ok.diag.empty());
 }
 
-TEST_CASE("every problem is reported, not just the first") {
+TEST_CASE("every problem is reported and not just the first") {
   Loaded l = load(
       "scene: {fps: -1}\n"
       "noodles: {count: 0, mass_kg: x}\n"

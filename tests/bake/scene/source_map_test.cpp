@@ -2,7 +2,7 @@
 
 #include "bake/scene/source_map.hpp"
 
-TEST_CASE("source map records keys and list entries, falling back to the closest parent") {
+TEST_CASE("source map records keys and list entries and falls back to the closest parent") {
   const YAML::Node root = YAML::Load(
       "noodles:\n"
       "  count: 5\n"
