@@ -35,35 +35,50 @@ struct EdgeLimits {
       rise[axis][1] = (std::tan(std::clamp(theta + along, lo, hi)) + extra) * model.cell_size_m;
     }
   }
-  double of(const Model& model, const std::array<int, 2>& e, double diff) const {
-    const int axis = model.cell_j[e[0]] == model.cell_j[e[1]] ? 0 : 1;
-    return rise[axis][diff > 0.0 ? 0 : 1];
-  }
 };
+
+/// Edge ranges by axis: x-edges first, then y-edges (Model::edge_x_count).
+struct AxisRange {
+  std::size_t begin, end;
+};
+std::array<AxisRange, 2> axis_ranges(const Model& model) {
+  const auto nx = static_cast<std::size_t>(model.edge_x_count);
+  return {AxisRange{0, nx}, AxisRange{nx, model.edges.size()}};
+}
 
 /// Largest amount by which an edge's rise exceeds its limit (<= 0: nothing is steep).
 double worst_excess(const Model& model, const EdgeLimits& lim, const std::vector<double>& f) {
   double worst = -1e300;
-  for (const auto& e : model.edges) {
-    const double diff = f[e[0]] - f[e[1]];
-    worst = std::max(worst, std::abs(diff) - lim.of(model, e, diff));
+  const auto ranges = axis_ranges(model);
+  for (int axis = 0; axis < 2; ++axis) {
+    const double l0 = lim.rise[axis][0], l1 = lim.rise[axis][1];
+    for (std::size_t k = ranges[axis].begin; k < ranges[axis].end; ++k) {
+      const auto& e = model.edges[k];
+      const double diff = f[e[0]] - f[e[1]];
+      worst = std::max(worst, std::max(diff - l0, -diff - l1));
+    }
   }
   return worst;
 }
 
 /// One Gauss-Seidel sweep over the edges in list order (deterministic).
 void relax_sweep(const Model& model, const EdgeLimits& lim, double omega, std::vector<double>& f) {
-  for (const auto& e : model.edges) {
-    const double diff = f[e[0]] - f[e[1]];
-    const double excess = std::abs(diff) - lim.of(model, e, diff);
-    if (excess <= 0.0) continue;
-    const double t = 0.5 * omega * excess;  // equal areas: moving t of height moves S t of volume
-    if (diff > 0.0) {
-      f[e[0]] -= t;
-      f[e[1]] += t;
-    } else {
-      f[e[0]] += t;
-      f[e[1]] -= t;
+  const auto ranges = axis_ranges(model);
+  for (int axis = 0; axis < 2; ++axis) {
+    const double l0 = lim.rise[axis][0], l1 = lim.rise[axis][1];
+    for (std::size_t k = ranges[axis].begin; k < ranges[axis].end; ++k) {
+      const auto& e = model.edges[k];
+      const double diff = f[e[0]] - f[e[1]];
+      // Equal areas: moving t of height moves S t of volume, so each transfer conserves it.
+      if (diff > l0) {
+        const double t = 0.5 * omega * (diff - l0);
+        f[e[0]] -= t;
+        f[e[1]] += t;
+      } else if (-diff > l1) {
+        const double t = 0.5 * omega * (-diff - l1);
+        f[e[0]] += t;
+        f[e[1]] -= t;
+      }
     }
   }
 }

@@ -188,7 +188,9 @@ struct Model {
   std::vector<Eigen::Vector2d> position_m;       ///< [N] m_ij, cell positions, m
   std::vector<double> area_m2;                   ///< [N] S, cell areas, m^2
   std::vector<std::array<int, 4>> neighbours;    ///< [N] +x, -x, +y, -y cell indices or -1
-  std::vector<std::array<int, 2>> edges;         ///< [E] neighbouring cell pairs (each once), for slopes
+  std::vector<std::array<int, 2>> edges;         ///< [E] neighbouring cell pairs (each once), for slopes;
+                                                 ///<     the second cell is the +x / +y neighbour of the first
+  int edge_x_count = 0;                          ///< edges[0, edge_x_count) run along x, the rest along y
   std::vector<int> wall_cells;                   ///< [W] N_side: cells within wall_band_m of the wall
   std::vector<Eigen::Vector2d> wall_normal;      ///< [W] outward unit normal at each wall cell
   std::vector<double> rim_distance_m;            ///< [N] R - |m_ij|, distance to the wall, m

@@ -60,7 +60,6 @@ void build_lists(Model& m) {
     nb[kPosY] = m.cell_at(i, j + 1);
     nb[kNegY] = m.cell_at(i, j - 1);
     if (nb[kPosX] >= 0) m.edges.push_back({c, nb[kPosX]});
-    if (nb[kPosY] >= 0) m.edges.push_back({c, nb[kPosY]});
     const double radius = m.position_m[c].norm();
     m.rim_distance_m[c] = std::max(0.0, r - radius);
     // [2.9]/[2.10] N_side: the cells touching the wall, as a band of fixed width.
@@ -69,13 +68,19 @@ void build_lists(Model& m) {
       m.wall_normal.push_back(radius > 0.0 ? Eigen::Vector2d(m.position_m[c] / radius) : Eigen::Vector2d(1.0, 0.0));
     }
     const int c10 = m.cell_at(i + 1, j), c11 = m.cell_at(i + 1, j + 1), c01 = m.cell_at(i, j + 1);
-    if (c10 >= 0 && c11 >= 0 && c01 >= 0) {
+    if (c10 >= 0 && c11 >= 0 && c01 >= 0) {  // quad corners (i,j), (i+1,j), (i+1,j+1), (i,j+1)
       m.quads.push_back({c, c10, c11, c01});
       const Eigen::Vector2d centre = 0.25 * (m.position_m[c] + m.position_m[c10] + m.position_m[c11] + m.position_m[c01]);
       m.quad_rel_m.push_back({Eigen::Vector2d(m.position_m[c] - centre), Eigen::Vector2d(m.position_m[c10] - centre),
                               Eigen::Vector2d(m.position_m[c11] - centre), Eigen::Vector2d(m.position_m[c01] - centre)});
     }
   }
+}
+
+void build_y_edges(Model& m) {
+  m.edge_x_count = static_cast<int>(m.edges.size());
+  for (int c = 0; c < m.cell_count(); ++c)
+    if (m.neighbours[c][kPosY] >= 0) m.edges.push_back({c, m.neighbours[c][kPosY]});
 }
 
 void build_loop(Model& m, const AtlasLoop& loop) {
@@ -103,6 +108,7 @@ Model compile_model(const ModelConfig& config, const AtlasLoop& loop) {
   m.config = config;
   build_cells(m);
   build_lists(m);
+  build_y_edges(m);
   build_loop(m, loop);
   return m;
 }
