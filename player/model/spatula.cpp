@@ -224,7 +224,9 @@ ToolResult tool_surface(const Model& model, State& state, const SpatulaInput& sp
 
   // [2.29]-[2.31]: a quarter-elliptic cylinder ahead of the face, length c = d along the blade,
   // semi-axis a = T_3 |v . n| along the push direction and b = const up the face.
-  const double a = std::max(sp.front_min_m, sp.t3_s * std::abs(vn));  // [2.29]
+  // [2.29]; at least front_min (so the pile covers cells), at most the pan's radius (a hand
+  // flick over one short frame must not spread the pile over the whole pan).
+  const double a = std::clamp(sp.t3_s * std::abs(vn), sp.front_min_m, std::max(sp.front_min_m, model.config.pan.radius_m));
   const double b = sp.front_height_m;
   const Eigen::Vector2d p = out.push_dir;
   lo = c_now.cwiseMin(c_now + a * p) - half * w.cwiseAbs();
