@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bake/sim/segment_distance.hpp"
 #include "bake/sim/step_phases.hpp"
 
 namespace np::sim {
@@ -19,6 +20,7 @@ void compute_aabbs(const Model& m, const Eigen::Matrix3Xd& x, const Eigen::Matri
         const double speed = std::max(v->col(i).norm(), v->col(i + 1).norm());
         grow += 2.0 * speed * dt_s + gravity_share;
       }
+      w.grow[uz(g)] = grow;
       Aabb& box = w.aabb[uz(g)];
       for (int k = 0; k < 3; ++k) {
         const double p = x(k, i);
@@ -28,6 +30,25 @@ void compute_aabbs(const Model& m, const Eigen::Matrix3Xd& x, const Eigen::Matri
       }
     }
   }, 512);
+}
+
+void midphase(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>& pairs, const Eigen::Matrix3Xd& x) {
+  // Boxes bound each segment's reach loosely; the closest distance bounds it tightly. A pair is
+  // kept when its axes are within the two segments' growths of each other, the same reach the
+  // boxes encode, so no pair the step can bring into contact is lost.
+  for (auto& wb : w.workers) wb.pairs.clear();
+  w.pool.run(static_cast<std::int64_t>(pairs.size()), [&](int worker, std::int64_t b, std::int64_t e) {
+    auto& list = w.workers[uz(worker)].pairs;
+    for (auto k = b; k < e; ++k) {
+      const SegmentPair p = pairs[uz(k)];
+      const Eigen::Index i = m.seg_mass[uz(p.a)];
+      const Eigen::Index j = m.seg_mass[uz(p.b)];
+      const double reach = w.grow[uz(p.a)] + w.grow[uz(p.b)];
+      if (closest_points(x.col(i), x.col(i + 1), x.col(j), x.col(j + 1)).distance <= reach) list.push_back(p);
+    }
+  }, 512);
+  pairs.clear();
+  for (auto& wb : w.workers) pairs.insert(pairs.end(), wb.pairs.begin(), wb.pairs.end());
 }
 
 void find_pairs(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>& out) {

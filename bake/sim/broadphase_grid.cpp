@@ -23,9 +23,10 @@ inline std::uint64_t bucket_of(std::int64_t x, std::int64_t y, std::int64_t z, s
                  (static_cast<std::uint64_t>(z) * 83492791ULL);
   return h & mask;
 }
+// Branch-free: the outcome is unpredictable, and mispredictions dominated the query.
 inline bool overlap(const Aabb& A, const Aabb& B) {
-  return A.lo[0] <= B.hi[0] && B.lo[0] <= A.hi[0] && A.lo[1] <= B.hi[1] && B.lo[1] <= A.hi[1] &&
-         A.lo[2] <= B.hi[2] && B.lo[2] <= A.hi[2];
+  return static_cast<bool>((A.lo[0] <= B.hi[0]) & (B.lo[0] <= A.hi[0]) & (A.lo[1] <= B.hi[1]) &
+                           (B.lo[1] <= A.hi[1]) & (A.lo[2] <= B.hi[2]) & (B.lo[2] <= A.hi[2]));
 }
 inline std::int64_t cell_of(double x, double inv_cell) { return static_cast<std::int64_t>(std::floor(x * inv_cell)); }
 
@@ -128,11 +129,13 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
           for (std::int64_t x = r[0]; x <= r[3]; ++x) {
             const std::uint64_t key = pack(x, y, z);
             const std::uint64_t bk = bucket_of(x, y, z, gs.bucket_mask);
-            for (auto i = gs.bucket_begin[bk]; i < gs.bucket_begin[bk + 1]; ++i) {
+            // A bucket lists its entries in segment order (stable counting sort): walk it from
+            // the end and stop at the first segment <= a.
+            for (auto i = gs.bucket_begin[bk + 1] - 1; i >= gs.bucket_begin[bk]; --i) {
               const std::int32_t c = gs.sorted_seg[uz(i)];
-              if (c <= a || gs.sorted_key[uz(i)] != key) continue;
+              if (c <= a) break;
               const Aabb& B = w.aabb[uz(c)];
-              if (!overlap(A, B)) continue;
+              if (!((gs.sorted_key[uz(i)] == key) & overlap(A, B))) continue;
               if (cell_of(std::max(A.lo[0], B.lo[0]), inv_cell) != x ||
                   cell_of(std::max(A.lo[1], B.lo[1]), inv_cell) != y ||
                   cell_of(std::max(A.lo[2], B.lo[2]), inv_cell) != z)

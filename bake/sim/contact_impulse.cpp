@@ -56,14 +56,14 @@ inline bool held_against(const Model& m, const State& st, const Scratch::Impl& w
   return d.dot(w.held_n.col(i)) < -kCos;
 }
 
+// A side (segment) is pinned when either of its masses is held; never both sides. Pinning
+// whole sides keeps the free side's weight >= w/2, so a correction never levers a lone mass.
 inline std::uint8_t pins(const Model& m, const State& st, const Scratch::Impl& w, Eigen::Index ia,
                          Eigen::Index ib, const Eigen::Vector3d& n) {
-  std::uint8_t p = 0;
-  if (held_against(m, st, w, ia, n)) p |= 1;
-  if (held_against(m, st, w, ia + 1, n)) p |= 2;
-  if (held_against(m, st, w, ib, -n)) p |= 4;
-  if (held_against(m, st, w, ib + 1, -n)) p |= 8;
-  return p;
+  const bool a = held_against(m, st, w, ia, n) || held_against(m, st, w, ia + 1, n);
+  const bool b = held_against(m, st, w, ib, -n) || held_against(m, st, w, ib + 1, -n);
+  if (a == b) return 0;
+  return a ? 0x3 : 0xc;
 }
 
 inline void apply2(Eigen::Matrix3Xd& q, Eigen::Index i, double s, double w0, double w1,

@@ -74,7 +74,7 @@ std::shared_ptr<const Model> compile_model(const ModelSpec& spec) {
   m->alpha_bend_m_n = xpbd_compliance(ns.bend_stiffness, m->mass_kg);
   m->xpbd_damping = 1.0 - std::exp(-std::max(ns.damping, 0.0) * m->h_s / kXpbdTau);
 
-  m->grid_cell_m = l0 + 2.0 * m->contact_distance_m;
+  m->grid_cell_m = l0 + 2.0 * m->contact_distance_m;  // about one grown segment box (measured best)
   return m;
 }
 
@@ -125,6 +125,7 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   held_n = Eigen::Matrix3Xd::Zero(3, P);
   held.reserve(4096);
   aabb.resize(G);
+  grow.resize(G);
   sphere.resize(G);
   grid.range.resize(G);
   grid.entry_begin.resize(G + 1);

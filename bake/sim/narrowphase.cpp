@@ -55,7 +55,13 @@ void narrow_phase(const Model& m, const State& st, Scratch::Impl& w) {
                                                w.x_prev.col(ib + 1));
       const double slack = travel(w, st, ia) + travel(w, st, ib) + 0.1 * D;
       if (c0.distance >= D + slack) continue;
-      const SegmentClosest c1 = closest_points(st.x.col(ia), st.x.col(ia + 1), st.x.col(ib), st.x.col(ib + 1));
+      // The predicted distance d(t+dt) is needed by the thesis's tests, and as the normal's
+      // fallback when the axes touch at the start; the impulse model skips it otherwise.
+      SegmentClosest c1;
+      c1.distance = c0.distance;
+      c1.delta = c0.delta;
+      if (thesis || c0.distance <= 1e-12)
+        c1 = closest_points(st.x.col(ia), st.x.col(ia + 1), st.x.col(ib), st.x.col(ib + 1));
       if (thesis && c1.distance > D) continue;  // [3.5] needs d(t+dt) <= D
       Contact c;
       c.a = pr.a;

@@ -93,6 +93,7 @@ struct Scratch::Impl {
   std::vector<std::int32_t> held;      ///< masses with a non-zero held_n, to clear them
 
   std::vector<Aabb> aabb;              ///< [G]
+  std::vector<double> grow;            ///< [G] m, how far each box was grown (compute_aabbs)
   /// Per-segment bounding spheres of one substep: midpoint at x_prev (xyz), radius (half the
   /// length) plus how far the segment's masses move this substep, m. [G x 4]
   std::vector<std::array<double, 4>> sphere;

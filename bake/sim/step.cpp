@@ -23,8 +23,9 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats) {
 
   // Broad phase: candidate pairs for the whole step. Boxes grow by D/2 (contact reach) plus
   // D/4 of slack, plus the sweep of the step.
-  compute_aabbs(m, st.x, &st.v, m.dt_s, 0.75 * m.contact_distance_m, w);
+  compute_aabbs(m, st.x, &st.v, m.dt_s, 0.6 * m.contact_distance_m, w);
   find_pairs(m, w, w.pairs);
+  midphase(m, w, w.pairs, st.x);
   w.last_contacts = 0;  // the most contacts any substep resolved
 
   for (int k = 0; k < m.substeps; ++k) {

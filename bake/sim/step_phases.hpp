@@ -44,6 +44,9 @@ void compute_aabbs(const Model& model, const Eigen::Matrix3Xd& x, const Eigen::M
 void broadphase_brute(const Model& model, Scratch::Impl& w, std::vector<SegmentPair>& out);
 /// The same pairs as broadphase_brute, found with a uniform grid.
 void broadphase_grid(const Model& model, Scratch::Impl& w, std::vector<SegmentPair>& out);
+/// Keeps the pairs of `pairs` whose axes at `x` are within the sum of the two segments' box
+/// growths (w.grow): the exact-distance version of the box test, in the same order.
+void midphase(const Model& model, Scratch::Impl& w, std::vector<SegmentPair>& pairs, const Eigen::Matrix3Xd& x);
 /// Dispatches on the model's broad phase.
 void find_pairs(const Model& model, Scratch::Impl& w, std::vector<SegmentPair>& out);
 

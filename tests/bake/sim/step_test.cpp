@@ -124,3 +124,24 @@ TEST_CASE("a stirred pile never interpenetrates", "[step][contact]") {
   CHECK(contacts > 10);
   CHECK(stats.max_strain < 0.1f);
 }
+
+TEST_CASE("the interpenetration statistic over a step's candidates equals the exact count", "[step][stats]") {
+  // A crushed pile: every noodle squashed towards the centre, so many pairs overlap.
+  const ModelSpec spec = test::small_scene(40, 8);
+  auto m = compile_model(spec);
+  State st = initial_state(*m);
+  for (Eigen::Index i = 0; i < st.x.cols(); ++i) {
+    st.x(0, i) *= 0.15;
+    st.x(1, i) *= 0.15;
+    st.x(2, i) = 0.001 + 0.05 * (st.x(2, i) - spec.placement.drop_height_m);
+  }
+  Scratch scratch(*m, 1);
+  auto& w = scratch.impl();
+  compute_aabbs(*m, st.x, &st.v, m->dt_s, 0.6 * m->contact_distance_m, w);
+  find_pairs(*m, w, w.pairs);
+  midphase(*m, w, w.pairs, st.x);
+  const std::int32_t from_candidates = count_interpenetrations(*m, st, w, w.pairs);
+  const std::int32_t exact = count_interpenetrations_exact(*m, st, w);
+  CHECK(exact > 20);
+  CHECK(from_candidates == exact);
+}
