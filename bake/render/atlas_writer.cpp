@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <thread>
 
 #include <opencv2/imgcodecs.hpp>
@@ -149,31 +150,37 @@ void AtlasRenderer::render_frame(int frame, RenderScratch& scratch, const FrameT
   renderer_.render(clip_.frame_positions(frame), c[0], c[1], scratch, target);
 }
 
-void AtlasRenderer::render_page(int page, PageImages& out, std::atomic<int>& done, const std::atomic<bool>& stop) const {
+void AtlasRenderer::render_page(int page, PageImages& out, std::vector<RenderScratch>& scratch, std::atomic<int>& done,
+                                const std::atomic<bool>& stop) const {
   const atlas::Page& p = manifest_.pages[static_cast<std::size_t>(page)];
-  const int w = p.cols * options_.frame_size_px;
-  const int h = p.rows * options_.frame_size_px;
-  out.color = cv::Mat::zeros(h, w, CV_8UC4);
-  out.normal = cv::Mat(h, w, CV_8UC3, cv::Scalar(255, 128, 128));
-  out.height = cv::Mat::zeros(h, w, CV_16UC1);
+  const int fs = options_.frame_size_px;
+  const int w = p.cols * fs;
+  const int h = p.rows * fs;
+  out.color.create(h, w, CV_8UC4);
+  out.normal.create(h, w, CV_8UC3);
+  out.height.create(h, w, CV_16UC1);
   const int first = p.first_frame;
   const int count = std::min(p.cols * p.rows, manifest_.frame_count - first);
+  // Slots past the last frame stay empty: transparent, flat normal, zero height.
+  for (int k = count; k < p.cols * p.rows; ++k) {
+    const cv::Rect r((k % p.cols) * fs, (k / p.cols) * fs, fs, fs);
+    out.color(r).setTo(cv::Scalar(0, 0, 0, 0));
+    out.normal(r).setTo(cv::Scalar(255, 128, 128));
+    out.height(r).setTo(cv::Scalar(0));
+  }
   const int threads = std::clamp(options_.threads, 1, std::max(1, count));
-  auto work = [&](int lo, int hi) {
-    RenderScratch scratch;
-    const int fs = options_.frame_size_px;
+  if (scratch.size() < static_cast<std::size_t>(threads)) scratch.resize(static_cast<std::size_t>(threads));
+  auto work = [&](int t, int lo, int hi) {
     for (int k = lo; k < hi && !stop.load(std::memory_order_relaxed); ++k) {
       const cv::Rect r((k % p.cols) * fs, (k / p.cols) * fs, fs, fs);
-      render_frame(first + k, scratch, FrameTarget{out.color(r), out.normal(r), out.height(r)});
+      render_frame(first + k, scratch[static_cast<std::size_t>(t)], FrameTarget{out.color(r), out.normal(r), out.height(r)});
       done.fetch_add(1, std::memory_order_relaxed);
     }
   };
+  auto bound = [&](int t) { return static_cast<int>(static_cast<long long>(count) * t / threads); };
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) {
-    pool.emplace_back(work, static_cast<int>(static_cast<long long>(count) * t / threads),
-                      static_cast<int>(static_cast<long long>(count) * (t + 1) / threads));
-  }
-  work(0, static_cast<int>(static_cast<long long>(count) / threads));
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work, t, bound(t), bound(t + 1));
+  work(0, 0, bound(1));
   for (std::thread& t : pool) t.join();
 }
 
@@ -206,10 +213,11 @@ atlas::Manifest write_atlas(const clip::Clip& clip, const bake::RenderSettings& 
   Progress progress("render", m.frame_count, progress_mode);
   std::atomic<int> done{0};
   std::atomic<bool> stop{false};
+  PageImages page;
+  std::vector<RenderScratch> scratch;
   for (int p = 0; p < static_cast<int>(m.pages.size()); ++p) {
-    PageImages page;
     // Render on worker threads; this thread reports progress and watches for Ctrl-C.
-    std::thread worker([&] { renderer.render_page(p, page, done, stop); });
+    std::thread worker([&] { renderer.render_page(p, page, scratch, done, stop); });
     const int target = std::min(m.frame_count, m.pages[static_cast<std::size_t>(p)].first_frame +
                                                    atlas::page_capacity(m.pages[static_cast<std::size_t>(p)]));
     while (done.load() < target && !stop.load()) {
@@ -222,10 +230,30 @@ atlas::Manifest write_atlas(const clip::Clip& clip, const bake::RenderSettings& 
       throw UserError(ExitCode::kInterrupted, Diagnostic{out_dir.string(), 0, 0, "", "interrupted; no atlas was written",
                                                          "run the command again"});
     }
+    // The three layers encode independently: one thread each (zlib dominates the write).
     const atlas::Page& pg = m.pages[static_cast<std::size_t>(p)];
-    write_png(staged.temp() / pg.color, page.color, options.png_compression);
-    write_png(staged.temp() / pg.normal, page.normal, options.png_compression);
-    write_png(staged.temp() / pg.height, page.height, options.png_compression);
+    const std::pair<const std::string*, const cv::Mat*> layers[] = {
+        {&pg.color, &page.color}, {&pg.normal, &page.normal}, {&pg.height, &page.height}};
+    std::exception_ptr failure[3];
+    auto encode = [&](int i) {
+      try {
+        write_png(staged.temp() / *layers[i].first, *layers[i].second, options.png_compression);
+      } catch (...) {
+        failure[i] = std::current_exception();
+      }
+    };
+    if (options.threads > 1) {
+      std::thread a(encode, 1);
+      std::thread b(encode, 2);
+      encode(0);
+      a.join();
+      b.join();
+    } else {
+      for (int i = 0; i < 3; ++i) encode(i);
+    }
+    for (const auto& f : failure) {
+      if (f) std::rethrow_exception(f);
+    }
   }
   progress.finish();
   atlas::write_manifest(m, staged.temp());  // last: its presence means the atlas is complete

@@ -72,9 +72,13 @@ class AtlasRenderer {
   const AtlasLayout& layout() const { return layout_; }
   const FrameRenderer& renderer() const { return renderer_; }
 
-  /// Renders page `page` into `out` (allocated here). `done` is incremented once per finished
-  /// frame (for progress); rendering stops early, leaving the page incomplete, when `stop` is set.
-  void render_page(int page, PageImages& out, std::atomic<int>& done, const std::atomic<bool>& stop) const;
+  /// Renders page `page` into `out` (reallocated only when the page size changes, so one
+  /// PageImages can be reused for every page). `scratch` holds one RenderScratch per thread and is
+  /// grown to `threads` entries; reusing it across pages avoids reallocating the sample buffers.
+  /// `done` is incremented once per finished frame (for progress); rendering stops early, leaving
+  /// the page incomplete, when `stop` is set.
+  void render_page(int page, PageImages& out, std::vector<RenderScratch>& scratch, std::atomic<int>& done,
+                   const std::atomic<bool>& stop) const;
 
   /// Renders frame `frame` alone into `target` (tests, previews).
   void render_frame(int frame, RenderScratch& scratch, const FrameTarget& target) const;

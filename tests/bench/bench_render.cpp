@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -39,21 +40,32 @@ void row(const std::string& scene, const np::clip::Clip& clip, int size, int ss,
   o.supersample = ss;
   o.threads = threads;
   o.transitions.per_frame = 0;  // the table is not part of the render time
-  const auto t0 = std::chrono::steady_clock::now();
+  // Timed: building the renderer (manifest, centroids) and rendering every page; the checksum
+  // pass over the pages is not.
+  double wall = 0.0;
+  double cpu = 0.0;
+  auto t0 = std::chrono::steady_clock::now();
+  std::clock_t c0 = std::clock();
   const np::render::AtlasRenderer r(clip, {}, o);
   std::atomic<int> done{0};
   std::atomic<bool> stop{false};
   std::uint64_t h = 1469598103934665603ull;
+  np::render::PageImages page;
+  std::vector<np::render::RenderScratch> scratch;
   for (int p = 0; p < static_cast<int>(r.manifest().pages.size()); ++p) {
-    np::render::PageImages page;
-    r.render_page(p, page, done, stop);
+    if (p > 0) {
+      t0 = std::chrono::steady_clock::now();
+      c0 = std::clock();
+    }
+    r.render_page(p, page, scratch, done, stop);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     h = fnv1a(page.height, fnv1a(page.normal, fnv1a(page.color, h)));
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("%s,%d,%d,%d,%d,%.3f\n", scene.c_str(), clip.frame_count(), size, ss, threads, wall);
   std::fflush(stdout);
-  std::fprintf(stderr, "# %s %d px x%d, %d threads: checksum %016llx\n", scene.c_str(), size, ss, threads,
-               static_cast<unsigned long long>(h));
+  std::fprintf(stderr, "# %s %d px x%d, %d threads: cpu %.3f s, checksum %016llx\n", scene.c_str(), size, ss,
+               threads, cpu, static_cast<unsigned long long>(h));
 }
 
 void full_atlas_row(const std::string& scene, const np::clip::Clip& clip, int size, int ss, int threads) {
