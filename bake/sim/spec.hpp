@@ -10,7 +10,10 @@
 
 namespace np::sim {
 
-/// Time integrator (SPEC A3). kExplicitEuler is the thesis's [3.1]-[3.3], kept to reproduce it.
+/// Time integrator (SPEC A3). kExplicitEuler is the thesis's [3.1]-[3.3], kept to reproduce it
+/// (unstable for stiff springs unless dt is tiny); kSymplecticEuler updates the velocity first
+/// (stable for dt below stable_dt_estimate_s); kXpbd (the default) is XPBD in the "Small Steps"
+/// form: many substeps, one constraint iteration each, unconditionally stable.
 enum class Integrator { kExplicitEuler, kSymplecticEuler, kXpbd };
 /// Noodle-noodle contact response (SPEC A4): the thesis's whole-velocity exchange [3.7]/[3.8],
 /// or an impulse along the closest-point normal with barycentric weights and friction.
@@ -37,9 +40,24 @@ struct NoodleSpec {
   double length_m = 0.10;          ///< rest length of a whole noodle
   double diameter_m = 0.002;       ///< noodle thickness, < segment length
   double mass_kg = 0.003;          ///< mass of a whole noodle (spread evenly over its masses)
-  double stretch_stiffness = 1.0;  ///< F_S: 0..1 compliance-free fraction for XPBD, N/m for force integrators (see docs/scene.md)
-  double bend_stiffness = 0.05;    ///< F_R: bending stiffness (same convention)
-  double damping = 0.02;           ///< F_D: dashpot damping ratio of the springs, >= 0
+  /// F_S, the stretch spring between consecutive masses (rest length = segment length).
+  /// * kXpbd: a fraction s in (0, 1]; the distance constraint gets compliance
+  ///   alpha = (1/s - 1) * tau^2 / m with tau = 1 ms and m one point mass, i.e. s = 1 is
+  ///   inextensible and s < 1 behaves like a spring of k = m / ((1/s - 1) tau^2) N/m,
+  ///   independent of dt and substeps (s = 0.5: k = m / tau^2).
+  /// * kExplicitEuler, kSymplecticEuler: the spring constant k in N/m (e.g. 50..2000); large k
+  ///   needs a small dt (stable_dt_estimate_s).
+  double stretch_stiffness = 1.0;
+  /// F_R, the bending spring across two adjacent segments (masses i and i+2, rest length = two
+  /// segment lengths, i.e. straight). Same convention as stretch_stiffness per integrator.
+  /// It acts equally and oppositely on its two ends, so it conserves linear momentum.
+  double bend_stiffness = 0.05;
+  /// F_D, damping, >= 0.
+  /// * kExplicitEuler, kSymplecticEuler: each spring's dashpot as a ratio of critical damping,
+  ///   c = damping * 2 sqrt(k m / 2).
+  /// * kXpbd: each substep removes 1 - exp(-damping * h / tau) (tau = 1 ms) of the relative
+  ///   velocity along every stretch and bend link (about `damping` of it per millisecond).
+  double damping = 0.02;
 };
 
 /// Where noodles start (thesis: dropped into the pan).
