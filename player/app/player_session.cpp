@@ -102,6 +102,7 @@ int run_player(const PlayerOptions& options) {
   events.reserve(4096);
   feed.reserve(4096);
   std::vector<std::uint8_t> pixels;
+  const char* shown_notice = nullptr;
 
   install_interrupt_handlers();
   const Clock::time_point start = Clock::now();
@@ -174,7 +175,7 @@ int run_player(const PlayerOptions& options) {
     t[static_cast<int>(Row::kMapping)] = stats.stage_s[static_cast<int>(food::Stage::kMapping)];
 
     // View.
-    const std::string notice = s.notice_for(wiimote.get(), sdl_input.get(), attract_on);
+    const char* notice = s.notice_for(wiimote.get(), sdl_input.get(), attract_on);
     renderer.set_notice(notice);
     view::FrameView fv;
     fv.model = &s.model;
@@ -200,7 +201,10 @@ int run_player(const PlayerOptions& options) {
       output->write(pixels);
     }
     if (!options.headless) {
-      gl->set_title(notice.empty() ? "noodlepan" : "noodlepan - " + notice);
+      if (notice != shown_notice) {  // the notices are static strings: compare pointers
+        gl->set_title(*notice == '\0' ? std::string("noodlepan") : std::string("noodlepan - ") + notice);
+        shown_notice = notice;
+      }
       // Pace to the configured rate when vsync is off or unavailable.
       next_deadline += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s.dt_s));
       const Clock::time_point now = Clock::now();

@@ -81,7 +81,7 @@ Session set_up_session(const PlayerOptions& o) {
   return s;
 }
 
-std::string Session::notice_for(const input::WiimoteSource* wiimote, const input::SdlInput* sdl, bool attract_on) const {
+const char* Session::notice_for(const input::WiimoteSource* wiimote, const input::SdlInput* sdl, bool attract_on) const {
   if (replay) return "";
   const bool wii_missing = wiimote != nullptr && !wiimote->connected();
   const bool pad_missing = use_controllers && sdl != nullptr && !sdl->connected();

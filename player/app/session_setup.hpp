@@ -37,7 +37,8 @@ struct Session {
 
   /// The notice line for this frame: "connect a controller" while the preferred motion device is
   /// missing, the attract-mode hint, or "".
-  std::string notice_for(const input::WiimoteSource* wiimote, const input::SdlInput* sdl, bool attract_on) const;
+  /// A static string: polling it every frame never allocates.
+  const char* notice_for(const input::WiimoteSource* wiimote, const input::SdlInput* sdl, bool attract_on) const;
 };
 
 /// Resolves options + config into a Session. Throws np::UserError (exit 2) on bad input.

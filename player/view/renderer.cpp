@@ -222,9 +222,11 @@ void Renderer::draw(const FrameView& frame, unsigned framebuffer, int width_px, 
     std::array<Eigen::Vector3f, 4> p;
     for (std::size_t i = 0; i < 4; ++i) p[i] = c[i].cast<float>();
     const Eigen::Vector3f n = (p[1] - p[0]).cross(p[3] - p[0]).normalized();
-    std::vector<float> v;
-    v.reserve(36);
-    push_quad(v, p[0], p[1], p[2], p[3], n);
+    std::array<float, 36> v{};
+    std::size_t k = 0;
+    for (const Eigen::Vector3f* q : {&p[0], &p[1], &p[2], &p[0], &p[2], &p[3]}) {
+      for (const float f : {q->x(), q->y(), q->z(), n.x(), n.y(), n.z()}) v[k++] = f;
+    }
     common(*solid_shader_);
     solid_shader_->set("u_albedo", settings_.spatula);
     glBindVertexArray(spatula_vao_);
@@ -237,9 +239,10 @@ void Renderer::draw(const FrameView& frame, unsigned framebuffer, int width_px, 
   glBindVertexArray(0);
 }
 
-void Renderer::set_notice(const std::string& text) {
-  if (text == notice_) return;
-  notice_ = text;
+void Renderer::set_notice(std::string_view view) {
+  if (view == notice_) return;  // unchanged (every frame): no allocation, no upload
+  notice_ = std::string(view);
+  const std::string& text = notice_;
   if (text.empty()) return;
   // Rasterise the line once with OpenCV (no font library needed) and keep it as a texture.
   const int font = cv::FONT_HERSHEY_SIMPLEX;

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "player/model/food_model.hpp"
@@ -60,7 +61,7 @@ class Renderer {
   /// Issues the GL draw calls into `framebuffer` of `width_px` x `height_px`.
   void draw(const FrameView& frame, unsigned framebuffer, int width_px, int height_px);
   /// A line of text shown at the top of the screen until replaced; "" hides it.
-  void set_notice(const std::string& text);
+  void set_notice(std::string_view text);
 
   /// Pan coordinates (radii, x right, y away) under window pixel (x, y) for a level pan.
   std::optional<Eigen::Vector2d> pointer_to_pan(int x_px, int y_px, int width_px, int height_px) const;

@@ -51,7 +51,7 @@ ShaderProgram::~ShaderProgram() { glDeleteProgram(program_); }
 void ShaderProgram::use() const { glUseProgram(program_); }
 
 int ShaderProgram::location(const char* name) {
-  const auto it = locations_.find(name);
+  const auto it = locations_.find(std::string_view(name));
   if (it != locations_.end()) return it->second;
   const int loc = glGetUniformLocation(program_, name);
   locations_.emplace(name, loc);

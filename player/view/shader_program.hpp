@@ -5,7 +5,8 @@
 #include <Eigen/Core>
 
 #include <string>
-#include <unordered_map>
+#include <map>
+#include <string_view>
 
 namespace np::view {
 
@@ -32,7 +33,7 @@ class ShaderProgram {
 
  private:
   unsigned program_ = 0;
-  std::unordered_map<std::string, int> locations_;
+  std::map<std::string, int, std::less<>> locations_;  ///< transparent: lookups never allocate
 };
 
 }  // namespace np::view
