@@ -175,3 +175,24 @@ TEST_CASE("--headless --out FILE.mp4 writes a video, --stats prints the stage ta
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++entries;
   CHECK(entries == 2);  // atlas/ and shake.mp4
 }
+
+TEST_CASE("with no Wii Remote the player keeps running and shows the connect notice", "[e2e][player]") {
+  np::test::TempDir dir("player-wii");
+  const fs::path atlas = np::test::write_tiny_atlas(dir / "atlas");
+  const auto r = play(atlas, "wiimote", 5, dir / "wii");
+  REQUIRE(r.exit_code == 0);  // no device, no udev even: never an error, never a hang
+  REQUIRE(play(atlas, "replay:" + trace("idle"), 5, dir / "idle").exit_code == 0);
+  const cv::Mat wii = cv::imread((dir / "wii" / "frame_00004.png").string());
+  const cv::Mat idle = cv::imread((dir / "idle" / "frame_00004.png").string());
+  REQUIRE_FALSE(wii.empty());
+  int bright_text = 0;
+  int bright_plain = 0;
+  for (int y = 0; y < 40; ++y) {
+    for (int x = 0; x < wii.cols; ++x) {
+      bright_text += wii.at<cv::Vec3b>(y, x)[2] > 200;
+      bright_plain += idle.at<cv::Vec3b>(y, x)[2] > 200;
+    }
+  }
+  CHECK(bright_text > 100);  // the notice's letters
+  CHECK(bright_plain == 0);
+}
