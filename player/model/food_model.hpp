@@ -74,7 +74,7 @@ struct CylinderConfig {
   double t1_m = 0.06;               ///< T_1 [2.5]: semi-major axis a with no wall load, m, > 0
   double t2_per_m2 = 500.0;         ///< T_2 [2.8]: wall load F_N per m^3 of food at the wall, m/m^3, >= 0
   double t2p_m_per_n = 0.004;       ///< T'_2 [2.11]: height b per newton of |F_b|, m/N, >= 0
-  double mu_n = 0.2;                ///< mu [2.11]: static threshold on |F_b| below which nothing moves, N, >= 0
+  double mu_n = 0.2;                ///< mu [2.11][2.16]: |F_b| below this moves nothing (B3, B4) and counts as "no force" (B7), N, >= 0
   double mu_kinetic = 0.02;         ///< mu' [2.11]: b reduction per sqrt(V_c), m / m^1.5, >= 0
   double nu_m = 0.05;               ///< nu [2.3]: distance of the axis ahead of G_c along F_b, m, >= 0
 };
