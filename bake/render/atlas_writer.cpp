@@ -198,12 +198,29 @@ void write_png(const fs::path& path, const cv::Mat& img, int compression) {
 
 }  // namespace
 
+fs::path check_atlas_output(const fs::path& out_dir) {
+  fs::path out = fs::absolute(out_dir).lexically_normal();
+  if (!out.has_filename()) out = out.parent_path();  // "atlas/" and "." name the directory itself
+  require_writable_parent(out);
+  std::error_code ec;
+  if (fs::exists(out, ec)) {
+    if (!fs::is_directory(out, ec)) {
+      fail_input(out_dir.string(), "", "exists and is not a directory", "choose another -o or remove the file first");
+    }
+    if (!fs::is_empty(out, ec) && !fs::is_regular_file(out / atlas::kManifestFile, ec)) {
+      fail_input(out_dir.string(), "", "exists and is not an atlas (it has no atlas.json); refusing to replace it",
+                 "choose another -o, or remove the directory first");
+    }
+  }
+  return out;
+}
+
 atlas::Manifest write_atlas(const clip::Clip& clip, const bake::RenderSettings& settings, const AtlasOptions& options,
                             const fs::path& out_dir, ProgressMode progress_mode) {
   check_render_inputs(clip, options, options.source_clip);
-  require_writable_parent(fs::absolute(out_dir));
+  const fs::path out = check_atlas_output(out_dir);
   const AtlasRenderer renderer(clip, settings, options);
-  StagedPath staged(fs::absolute(out_dir));
+  StagedPath staged(out);
   std::error_code ec;
   fs::remove_all(staged.temp(), ec);
   if (!fs::create_directory(staged.temp(), ec)) {

@@ -94,6 +94,12 @@ class AtlasRenderer {
 /// Metres per height unit for `clip`: the highest noodle top over the whole clip maps to 65535.
 double height_scale_for(const clip::Clip& clip);
 
+/// Checks an atlas output path before any work and returns it absolute and normalised ("atlas/"
+/// and "." name the directory itself). Its parent must be writable (else exit 3); an existing
+/// path must be an empty directory or an atlas (a directory with atlas.json), which is then
+/// replaced whole; anything else is refused (exit 2) so no user directory is ever replaced.
+std::filesystem::path check_atlas_output(const std::filesystem::path& out_dir);
+
 /// Renders `clip` and writes the atlas to `out_dir` (staged, renamed into place; an existing
 /// atlas there is replaced whole). Reports progress per frame; polls np::interrupt_requested()
 /// and throws np::UserError(kInterrupted) leaving nothing behind. Throws np::UserError with exit

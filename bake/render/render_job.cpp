@@ -44,8 +44,7 @@ RenderReport run_render(const RenderJob& job, ProgressMode progress, bool quiet,
     fail_input("", "--png-compression", std::to_string(job.png_compression) + " is outside 0..9", "use 0 (fast) to 9 (small)");
   }
   if (job.out.empty()) fail_input("", "-o", "no output directory given", "pass -o ATLASDIR");
-  const fs::path out = fs::absolute(job.out);
-  require_writable_parent(out);
+  const fs::path out = check_atlas_output(job.out);
   if (!job.preview.empty()) require_writable_parent(fs::absolute(job.preview));
 
   const clip::Clip clip = clip::read_clip(job.clip);

@@ -191,3 +191,23 @@ TEST_CASE("an interrupted render leaves nothing behind and reports exit 130", "[
   CHECK_FALSE(fs::exists(dir / "atlas"));
   CHECK(fs::is_empty(dir.path()));
 }
+
+TEST_CASE("write_atlas replaces an old atlas but never a directory that is not one", "[render][atlas]") {
+  np::test::TempDir dir("atlas-replace");
+  const auto clip = np::test::make_stirred_clip(4, 6, 3, 20);
+  np::render::write_atlas(clip, {}, small_options(), dir / "atlas");
+  std::ofstream(dir / "atlas" / "stale.txt") << "old";
+  np::render::write_atlas(clip, {}, small_options(), dir / "atlas/");  // trailing slash: same directory
+  CHECK_FALSE(fs::exists(dir / "atlas" / "stale.txt"));
+  CHECK(fs::exists(dir / "atlas" / "atlas.json"));
+
+  fs::create_directories(dir / "mine");
+  std::ofstream(dir / "mine" / "precious.h5") << "data";
+  CHECK(code_of([&] { np::render::write_atlas(clip, {}, small_options(), dir / "mine"); }) == np::ExitCode::kBadInput);
+  CHECK(fs::exists(dir / "mine" / "precious.h5"));
+  std::ofstream(dir / "file") << "x";
+  CHECK(code_of([&] { np::render::write_atlas(clip, {}, small_options(), dir / "file"); }) == np::ExitCode::kBadInput);
+  fs::create_directories(dir / "empty");
+  np::render::write_atlas(clip, {}, small_options(), dir / "empty");
+  CHECK(fs::exists(dir / "empty" / "atlas.json"));
+}
