@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace np::yaml {
@@ -304,8 +305,16 @@ std::vector<MapReader> MapReader::maps(const std::string& key) {
 
 void MapReader::finish() {
   if (!node_.IsDefined() || !node_.IsMap()) return;
+  std::map<std::string, int> first_line;  // yaml-cpp keeps both copies of a repeated key
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string("?");
+    const int line = it->first.Mark().line + 1;
+    if (const auto seen = first_line.find(key); seen != first_line.end()) {
+      diag_.add(at(it->first, key, "key given twice (first on line " + std::to_string(seen->second) + ")",
+                   "keep one '" + key + ":' and delete the other"));
+      continue;
+    }
+    first_line.emplace(key, line);
     if (known_.count(key)) continue;
     std::string best;
     std::size_t best_d = 4;  // suggest only close matches

@@ -86,3 +86,15 @@ TEST_CASE("edit distance", "[yaml]") {
   CHECK(np::yaml::edit_distance("", "abc") == 3);
   CHECK(np::yaml::edit_distance("same", "same") == 0);
 }
+
+TEST_CASE("a key given twice is an error at the second copy", "[yaml]") {
+  Loaded l("fps: 28\nname: a\nfps: 30\n");
+  REQUIRE(l.doc);
+  MapReader root(l.doc->root, "t.yaml", "", l.diag);
+  CHECK(root.number("fps", 1.0) == 28.0);
+  root.string("name", "");
+  root.finish();
+  REQUIRE(l.diag.size() == 1);
+  CHECK(l.diag.items()[0].line == 3);
+  CHECK(l.diag.items()[0].message == "key given twice (first on line 1)");
+}
