@@ -2,6 +2,9 @@
 //   forces -> integrate -> tools -> narrow phase -> response -> pan,
 // with the broad phase once per step over the boxes the segments can sweep in it (cheaper than
 // once per substep and exact for pairs that come within reach), and stats at the end.
+#include <algorithm>
+#include <cmath>
+
 #include "bake/sim/step_phases.hpp"
 
 namespace np::sim {
@@ -22,13 +25,22 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats) {
   const bool thesis = m.spec.contact.model == ContactModel::kThesis;
 
   // Broad phase: candidate pairs for the whole step. Boxes grow by D/2 (contact reach) plus
-  // D/4 of slack, plus the sweep of the step.
-  compute_aabbs(m, st.x, &st.v, m.dt_s, 0.6 * m.contact_distance_m, w);
-  find_pairs(m, w, w.pairs);
-  midphase(m, w, w.pairs, st.x);
+  // D/10 of slack, plus the sweep of the step. While anything moves fast (a falling pile), the
+  // sweep of a whole step makes boxes huge, so the pairs are refreshed every substep instead.
+  // Either way the candidates hold every pair the narrow phase can keep, so the schedule does
+  // not change the result.
+  double vmax2 = 0.0;
+  for (Eigen::Index i = 0; i < st.v.cols(); ++i) vmax2 = std::max(vmax2, st.v.col(i).squaredNorm());
+  const bool every_substep = std::sqrt(vmax2) * m.dt_s > m.contact_distance_m && m.substeps > 1;
+  const double sweep_s = every_substep ? m.h_s : m.dt_s;
   w.last_contacts = 0;  // the most contacts any substep resolved
 
   for (int k = 0; k < m.substeps; ++k) {
+    if (k == 0 || every_substep) {
+      compute_aabbs(m, st.x, &st.v, sweep_s, 0.6 * m.contact_distance_m, w);
+      find_pairs(m, w, w.pairs);
+      midphase(m, w, w.pairs, st.x);
+    }
     const double t_end = (static_cast<double>(st.step) * m.substeps + k + 1) * m.h_s;
     integrate(m, st, w);              // forces (F_S, F_R, F_D, F_G) and [3.1]-[3.3] or XPBD
     advance_tools(m, st, w, t_end);   // chopsticks along their paths
