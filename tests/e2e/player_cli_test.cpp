@@ -69,7 +69,7 @@ TEST_CASE("player --help answers with the CLI", "[e2e][player]") {
   }
 }
 
-TEST_CASE("tilt_left gathers the noodles on the left of the pan, tilt_right on the right", "[e2e][player]") {
+TEST_CASE("tilt_left gathers the noodles on the left of the pan - tilt_right on the right", "[e2e][player]") {
   np::test::TempDir dir("player-tilt");
   const fs::path atlas = np::test::write_tiny_atlas(dir / "atlas");
   const auto l = play(atlas, "replay:" + trace("tilt_left"), 150, dir / "left");
@@ -85,7 +85,7 @@ TEST_CASE("tilt_left gathers the noodles on the left of the pan, tilt_right on t
   CHECK(rr > 1.3 * rl);
 }
 
-TEST_CASE("a replayed trace gives identical frames twice; a recording replays the same", "[e2e][player]") {
+TEST_CASE("a replayed trace gives identical frames twice - a recording replays the same", "[e2e][player]") {
   np::test::TempDir dir("player-det");
   const fs::path atlas = np::test::write_tiny_atlas(dir / "atlas");
   REQUIRE(play(atlas, "replay:" + trace("stir"), 40, dir / "a", {"--record", (dir / "rec.trace").string()}).exit_code == 0);
@@ -136,7 +136,7 @@ TEST_CASE("a corrupt or missing atlas is exit 2 with one line naming the file", 
   CHECK(no_page.err.find("normal-000.png") != std::string::npos);
 }
 
-TEST_CASE("bad arguments, traces and configs are exit 2 with file:line:column", "[e2e][player]") {
+TEST_CASE("bad arguments - traces and configs are exit 2 with file:line:column", "[e2e][player]") {
   np::test::TempDir dir("player-args");
   const fs::path atlas = np::test::write_tiny_atlas(dir / "atlas");
 
@@ -160,7 +160,7 @@ TEST_CASE("bad arguments, traces and configs are exit 2 with file:line:column", 
   CHECK(line_count(c.err) == 1);
 }
 
-TEST_CASE("--headless --out FILE.mp4 writes a video, --stats prints the stage table", "[e2e][player]") {
+TEST_CASE("headless out FILE.mp4 writes a video and stats prints the stage table", "[e2e][player]") {
   np::test::TempDir dir("player-mp4");
   const fs::path atlas = np::test::write_tiny_atlas(dir / "atlas");
   const auto r = play(atlas, "replay:" + trace("shake"), 30, dir / "shake.mp4", {"--stats"});

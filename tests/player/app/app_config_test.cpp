@@ -63,7 +63,7 @@ TEST_CASE("app config: relative paths are relative to the config file", "[app][c
   CHECK(c.kiosk.attract_trace == dir.path() / "traces/stir.trace");
 }
 
-TEST_CASE("the shipped kiosk.yaml loads, model section included", "[app][config]") {
+TEST_CASE("the shipped kiosk.yaml loads - model section included", "[app][config]") {
   const config::PlayerConfig c = config::load_player_config(test::source_dir() / "configs" / "kiosk.yaml");
   CHECK(c.app.display.fullscreen);
   CHECK_FALSE(c.app.kiosk.attract_trace.empty());

@@ -55,7 +55,7 @@ TEST_CASE("the video texture advances faster while the pan is shaken than while 
   CHECK(shake.clock_travel > 1.5 * idle.clock_travel);
 }
 
-TEST_CASE("tilt_left gathers the food on the left, tilt_right on the right, volume conserved", "[app]") {
+TEST_CASE("tilt_left gathers the food on the left - tilt_right on the right - volume conserved", "[app]") {
   const Run left = replay("tilt_left", 200);
   const Run right = replay("tilt_right", 200);
   INFO("G_c left " << left.gc_m.transpose() << ", right " << right.gc_m.transpose());

@@ -55,7 +55,7 @@ TEST_CASE("SDL controller axes map onto the pan frame as a proper rotation", "[i
   CHECK(m.determinant() == Approx(1.0));
 }
 
-TEST_CASE("wiimote at rest: level pan, no acceleration, gyro bias learned", "[input][imu]") {
+TEST_CASE("wiimote at rest: level pan - no acceleration - gyro bias learned", "[input][imu]") {
   InputMapper mapper;
   const Eigen::Vector3d bias_counts(12.0, -7.0, 4.0);
   double t = 0.0;
@@ -112,7 +112,7 @@ TEST_CASE("wiimote with MotionPlus: a 30 degree turn is followed and then does n
   CHECK(g.y() == Approx(kG * 0.5).margin(0.1));  // gravity towards the far side
 }
 
-TEST_CASE("wiimote shake: acceleration without gravity, tilt stays level", "[input][imu]") {
+TEST_CASE("wiimote shake: acceleration without gravity - tilt stays level", "[input][imu]") {
   InputMapper mapper;
   double t = 0.0;
   double peak = 0.0;
@@ -131,7 +131,7 @@ TEST_CASE("wiimote shake: acceleration without gravity, tilt stays level", "[inp
   CHECK(max_tilt < 6.0 * kDeg);
 }
 
-TEST_CASE("SDL controller: rest, tilt 30 degrees and shake through the same mapping", "[input][imu]") {
+TEST_CASE("SDL controller: rest - tilt 30 degrees and shake through the same mapping", "[input][imu]") {
   InputMapper mapper;
   double t = 0.0;
   const auto feed = [&](const Eigen::Vector3d& f_pan, const Eigen::Vector3d& w_pan) {
@@ -189,7 +189,7 @@ TEST_CASE("a disconnect resets the device's filter and hands the pan to the keyb
   CHECK(tilt_angle_rad(in.motion.orientation) == 0.0);
 }
 
-TEST_CASE("user activity: buttons and a moving remote count, a remote lying still does not", "[input][imu]") {
+TEST_CASE("user activity: buttons and a moving remote count - a remote lying still does not", "[input][imu]") {
   const MapperSettings s;
   CHECK(is_user_activity(button_event(0, Button::kShake, true), s));
   CHECK_FALSE(is_user_activity(vector_event(0, EventKind::kWiiAccel, 0, 0, 100), s));

@@ -12,7 +12,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 Eigen::Vector3d gravity_in_pan(const MotionEstimate& m) { return m.orientation.conjugate() * Eigen::Vector3d(0, 0, -9.81); }
 }  // namespace
 
-TEST_CASE("holding tilt-left lowers the pan's left side to the maximum tilt, release levels it", "[input][keyboard]") {
+TEST_CASE("holding tilt-left lowers the pan's left side to the maximum tilt - release levels it", "[input][keyboard]") {
   KeyboardMotion k;  // 30 degrees at 90 deg/s
   k.set_button(Button::kTiltLeft, true);
   for (int i = 0; i < 60; ++i) k.advance(1.0 / 60.0);
@@ -27,7 +27,7 @@ TEST_CASE("holding tilt-left lowers the pan's left side to the maximum tilt, rel
   CHECK_FALSE(k.active());
 }
 
-TEST_CASE("tilt-away lowers the far side; the rate is limited", "[input][keyboard]") {
+TEST_CASE("tilt-away lowers the far side - the rate is limited", "[input][keyboard]") {
   KeyboardMotion k;
   k.set_button(Button::kTiltAway, true);
   const MotionEstimate& m = k.advance(0.1);

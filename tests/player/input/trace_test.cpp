@@ -61,7 +61,7 @@ TEST_CASE("trace errors name file:line:column and the fix", "[input][trace]") {
   CHECK(error_of("").rfind("t.trace:1:1:", 0) == 0);
 }
 
-TEST_CASE("replay delivers each event once, at the first frame whose time reaches it", "[input][trace]") {
+TEST_CASE("replay delivers each event once - at the first frame whose time reaches it", "[input][trace]") {
   Trace t = parse_trace("noodlepan-trace 1\ndt_s 0.1\n0.05 button shake down\n0.1 button shake up\n0.25 button reset down\n", "r");
   ReplaySource r(t);
   std::vector<InputEvent> out;

@@ -66,7 +66,7 @@ double mean_row(const std::vector<std::uint8_t>& px, int x0, int x1) {
 
 }  // namespace
 
-TEST_CASE("headless frame: warm food in the pan's middle, background at the corners", "[view][gl]") {
+TEST_CASE("headless frame: warm food in the pan's middle - background at the corners", "[view][gl]") {
   Scene s;
   const auto px = s.render();
   CHECK(is_background(at(px, 0, 0)));
