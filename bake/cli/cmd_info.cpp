@@ -102,6 +102,16 @@ json atlas_summary(const fs::path& dir_or_file) {
               {"source_sha256", m.source_sha256}};
 }
 
+/// A JSON number as text with at most 4 significant digits; other values as JSON.
+std::string num(const json& v) {
+  if (v.is_number_float()) {
+    std::ostringstream os;
+    os << std::setprecision(4) << v.get<double>();
+    return os.str();
+  }
+  return v.dump();
+}
+
 std::string mb(std::uintmax_t bytes) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(2) << bytes / 1e6 << " MB";
@@ -111,28 +121,28 @@ std::string mb(std::uintmax_t bytes) {
 void print_human(const json& j, std::ostream& os) {
   if (j["kind"] == "clip") {
     os << j["path"].get<std::string>() << ": noodlepan clip, " << mb(j["bytes"]) << '\n'
-       << "  frames      " << j["frames"] << " at " << j["fps"] << " fps (" << j["duration_s"] << " s)\n"
-       << "  noodles     " << j["strands"] << " strands, " << j["masses"] << " masses, diameter "
-       << j["diameter_m"][0] << ".." << j["diameter_m"][1] << " m\n"
-       << "  pan         radius " << j["pan_radius_m"] << " m, wall " << j["wall_height_m"] << " m, "
-       << j["tools"] << " tool(s)\n"
-       << "  stats       max kinetic energy " << j["max_kinetic_energy_j"] << " J, max strain " << j["max_strain"]
-       << ", interpenetrations " << j["interpenetrations"] << '\n'
-       << "  centroid    up to " << j["max_centroid_offset_m"] << " m from the pan centre\n"
-       << "  made by     " << j["generator"].get<std::string>() << ", seed " << j["seed"] << '\n';
+       << "  frames      " << num(j["frames"]) << " at " << num(j["fps"]) << " fps (" << num(j["duration_s"]) << " s)\n"
+       << "  noodles     " << num(j["strands"]) << " strands, " << num(j["masses"]) << " masses, diameter "
+       << num(j["diameter_m"][0]) << ".." << num(j["diameter_m"][1]) << " m\n"
+       << "  pan         radius " << num(j["pan_radius_m"]) << " m, wall " << num(j["wall_height_m"]) << " m, "
+       << num(j["tools"]) << " tool(s)\n"
+       << "  stats       max kinetic energy " << num(j["max_kinetic_energy_j"]) << " J, max strain " << num(j["max_strain"])
+       << ", interpenetrations " << num(j["interpenetrations"]) << '\n'
+       << "  centroid    up to " << num(j["max_centroid_offset_m"]) << " m from the pan centre\n"
+       << "  made by     " << j["generator"].get<std::string>() << ", seed " << num(j["seed"]) << '\n';
     return;
   }
-  os << j["path"].get<std::string>() << ": noodlepan atlas v" << j["version"] << ", " << mb(j["bytes"]) << '\n'
-     << "  frames      " << j["frames"] << " of " << j["frame_px"][0] << "x" << j["frame_px"][1] << " px at "
-     << j["fps"] << " fps (" << j["duration_s"] << " s), covering " << j["extent_m"] << " m\n"
+  os << j["path"].get<std::string>() << ": noodlepan atlas v" << num(j["version"]) << ", " << mb(j["bytes"]) << '\n'
+     << "  frames      " << num(j["frames"]) << " of " << num(j["frame_px"][0]) << "x" << num(j["frame_px"][1]) << " px at "
+     << num(j["fps"]) << " fps (" << num(j["duration_s"]) << " s), covering " << num(j["extent_m"]) << " m\n"
      << "  pages       " << j["pages"].size() << ':';
   for (const auto& p : j["pages"]) {
-    os << ' ' << p["width_px"] << 'x' << p["height_px"];
+    os << ' ' << num(p["width_px"]) << 'x' << num(p["height_px"]);
   }
   os << '\n'
-     << "  loop        " << j["loop_mode"].get<std::string>() << ", " << j["transitions"] << " transitions";
+     << "  loop        " << j["loop_mode"].get<std::string>() << ", " << num(j["transitions"]) << " transitions";
   if (j["transitions"].get<std::size_t>() > 0) {
-    os << " (cost " << j["transition_cost"][0] << ".." << j["transition_cost"][1] << " diameters)";
+    os << " (cost " << num(j["transition_cost"][0]) << ".." << num(j["transition_cost"][1]) << " diameters)";
   }
   os << '\n'
      << "  source      " << j["source_clip"].get<std::string>() << " sha256 " << j["source_sha256"].get<std::string>()
