@@ -11,8 +11,12 @@ namespace fs = std::filesystem;
 namespace np {
 
 fs::path StagedPath::staging_path_for(const fs::path& final_path, const std::string& suffix) {
-  const fs::path parent = final_path.parent_path();
-  return parent / ("." + final_path.filename().string() + suffix);
+  // Built by appending (not `"." + name + suffix`), which also dodges a GCC 12 -O3 -Wrestrict
+  // false positive in operator+.
+  std::string name = ".";
+  name += final_path.filename().string();
+  name += suffix;
+  return final_path.parent_path() / name;
 }
 
 StagedPath::StagedPath(fs::path final_path, const std::string& suffix)
@@ -34,7 +38,7 @@ void StagedPath::commit() {
     const fs::path old = staging_path_for(final_, ".old");
     fs::remove_all(old, ec);
     fs::rename(final_, old, ec);
-    if (ec) fail_io(final_.string(), "cannot replace the existing output: " + ec.message(), "remove it or choose another -o");
+    if (ec) fail_io(final_.string(), "cannot replace the existing output: " + ec.message(), "remove it or choose another output path");
     fs::rename(temp_, final_, ec);
     if (ec) {
       std::error_code ignore;
@@ -54,10 +58,10 @@ void require_writable_parent(const fs::path& path) {
   if (parent.empty()) parent = ".";
   std::error_code ec;
   if (!fs::is_directory(parent, ec)) {
-    fail_io(path.string(), "the output directory '" + parent.string() + "' does not exist", "create it first or choose another -o");
+    fail_io(path.string(), "the output directory '" + parent.string() + "' does not exist", "create it first or choose another output path");
   }
   if (access(parent.c_str(), W_OK) != 0) {
-    fail_io(path.string(), "the output directory '" + parent.string() + "' is not writable", "check its permissions or choose another -o");
+    fail_io(path.string(), "the output directory '" + parent.string() + "' is not writable", "check its permissions or choose another output path");
   }
 }
 
