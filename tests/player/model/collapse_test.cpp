@@ -38,7 +38,7 @@ TEST_CASE("collapse B7: a steep pile with no force settles within the tolerance 
   }
 }
 
-TEST_CASE("collapse B7: a gentle pile does not collapse; the thesis's mode keeps a worked pile", "[collapse]") {
+TEST_CASE("collapse B7: a gentle pile does not collapse and the thesis's mode keeps a worked pile", "[collapse]") {
   ModelConfig cfg;
   cfg.collapse.while_worked = false;  // the thesis: collapse only when no force acts
   const Model m = compile_model(cfg);  // default mound: slope 0.37 < tan 35°

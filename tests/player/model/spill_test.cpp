@@ -8,7 +8,7 @@
 using namespace np::food;
 using namespace np::food::test;
 
-TEST_CASE("spill B6: a steep tilt spills; heightfield + spilled == initial", "[spill]") {
+TEST_CASE("spill B6: a steep tilt spills and heightfield + spilled == initial", "[spill]") {
   ModelConfig cfg;
   cfg.food.volume_m3 = 1.5e-3;
   const Model m = compile_model(cfg);

@@ -51,7 +51,7 @@ TEST_CASE("cylinder B3: [2.5] the wall load ahead shrinks a to zero", "[surface]
   REQUIRE(behind.a_m == Approx(m.config.cylinder.t1_m));  // the wall behind does not hold it back
 }
 
-TEST_CASE("cylinder B3: below the static threshold nothing is added; b is never negative", "[surface]") {
+TEST_CASE("cylinder B3: below the static threshold nothing is added and b is never negative", "[surface]") {
   ModelConfig cfg;
   cfg.cylinder.mu_kinetic = 10.0;  // μ' sqrt(V_c) > T'_2 |F_b|: b would be negative
   const Model m = compile_model(cfg);
