@@ -36,6 +36,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+# SHA-256 of the source clip in each atlas manifest.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 if(NP_BUILD_PLAYER)
   find_package(SDL2 REQUIRED)
   find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)

@@ -1,7 +1,6 @@
 # np_render: the OpenCV renderer of clip frames (capsule ray-casting, shading, supersampling),
 # the transition table, the atlas writer and the preview (video + contact sheet).
-# OpenSSL (libssl-dev) provides the SHA-256 the manifest records for its source clip.
-find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+# OpenSSL's libcrypto (found at the top level) gives the SHA-256 the manifest records for its source clip.
 add_library(np_render
   atlas_writer.cpp
   capsule_raster.cpp
