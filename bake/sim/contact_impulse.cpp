@@ -49,7 +49,7 @@ inline bool held_against(const Model& m, const State& st, const Scratch::Impl& w
   constexpr double kCos = 0.5;
   const double slack = 0.05 * m.contact_distance_m;
   if (d.z() < -kCos && st.x(2, i) <= m.noodle_radius_m + slack) return true;
-  const double rho = std::hypot(st.x(0, i), st.x(1, i));
+  const double rho = std::sqrt(st.x(0, i) * st.x(0, i) + st.x(1, i) * st.x(1, i));
   if (rho >= m.spec.pan.radius_m - m.noodle_radius_m - slack && rho > 0.0 &&
       d.x() * st.x(0, i) + d.y() * st.x(1, i) > kCos * rho)
     return true;

@@ -38,7 +38,7 @@ void pan_positions(const Model& m, State& st, Scratch::Impl& w) {
         st.x(2, i) = r;
         flags |= kFloor;
       }
-      const double rho = std::hypot(st.x(0, i), st.x(1, i));
+      const double rho = std::sqrt(st.x(0, i) * st.x(0, i) + st.x(1, i) * st.x(1, i));
       if (rho > R) {
         st.x(0, i) *= R / rho;
         st.x(1, i) *= R / rho;
@@ -61,7 +61,7 @@ void pan_velocities(const Model& m, State& st, Scratch::Impl& w) {
       if (flags & kFloor)
         bounce(st.v.col(i), v_in, Eigen::Vector3d::UnitZ(), pan.floor_restitution, pan.floor_friction, thr);
       if (flags & kWall) {
-        const double rho = std::hypot(st.x(0, i), st.x(1, i));
+        const double rho = std::sqrt(st.x(0, i) * st.x(0, i) + st.x(1, i) * st.x(1, i));
         const Eigen::Vector3d n(-st.x(0, i) / rho, -st.x(1, i) / rho, 0.0);
         bounce(st.v.col(i), v_in, n, pan.wall_restitution, pan.wall_friction, thr);
       }
