@@ -54,7 +54,7 @@ TEST_CASE("1, 2 and 4 threads give bit-identical states and stats", "[step][dete
   CHECK(contacts > 0);  // the run exercised contacts
 }
 
-TEST_CASE("the same seed gives the same hash; another seed another", "[step][determinism]") {
+TEST_CASE("the same seed gives the same hash and another seed another", "[step][determinism]") {
   const ModelSpec a = test::stirred_scene(10, 6, 21);
   const ModelSpec b = test::stirred_scene(10, 6, 22);
   const Run r1 = run(a, 1, 60);
