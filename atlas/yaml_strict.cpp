@@ -310,8 +310,8 @@ void MapReader::finish() {
     const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string("?");
     const int line = it->first.Mark().line + 1;
     if (const auto seen = first_line.find(key); seen != first_line.end()) {
-      diag_.add(at(it->first, key, "key given twice (first on line " + std::to_string(seen->second) + ")",
-                   "keep one '" + key + ":' and delete the other"));
+      diag_.add(at(it->first, key, "key written twice (first at line " + std::to_string(seen->second) + ")",
+                   "remove one of them; only the first would be used"));
       continue;
     }
     first_line.emplace(key, line);

@@ -171,11 +171,7 @@ Scene parse_scene(const yaml::Document& doc, Diagnostics& diag) {
   s.file = doc.file;
   s.text = doc.text;
   s.where = SourceMap::of(doc.root);
-  for (const SourceMap::Duplicate& d : s.where.duplicates()) {
-    diag.add({doc.file, d.again.line, d.again.column, d.path,
-              "key written twice (first at line " + std::to_string(d.first.line) + ")",
-              "remove one of them; only the first would be used"});
-  }
+  // Keys written twice are reported by MapReader::finish, like unknown keys.
   MapReader root(doc.root, doc.file, "", diag);
   read_scene_section(root.map("scene"), s.model);
   read_pan(root.map("pan"), s.model.pan);

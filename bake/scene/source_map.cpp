@@ -19,16 +19,11 @@ SourceMap SourceMap::of(const YAML::Node& root) {
 void SourceMap::walk(const YAML::Node& node, const std::string& path) {
   if (!path.empty()) pos_[path] = pos_of(node);
   if (node.IsMap()) {
-    std::map<std::string, SourcePos> seen;
     for (auto it = node.begin(); it != node.end(); ++it) {
       if (!it->first.IsScalar()) continue;
       const std::string key = it->first.Scalar();
       const std::string child = path.empty() ? key : path + "." + key;
-      const auto [first, fresh] = seen.emplace(key, pos_of(it->first));
-      if (!fresh) {
-        duplicates_.push_back({child, first->second, pos_of(it->first)});
-        continue;  // the first occurrence is the one readers see
-      }
+      if (pos_.count(child)) continue;  // a repeated key: readers see the first one
       walk(it->second, child);
     }
   } else if (node.IsSequence()) {

@@ -30,19 +30,9 @@ class SourceMap {
   /// True if `path` itself was written in the file.
   bool has(const std::string& path) const { return pos_.count(path) != 0; }
 
-  /// A key written twice in one mapping (YAML forbids it; yaml-cpp keeps both silently).
-  struct Duplicate {
-    std::string path;   ///< dotted path of the key
-    SourcePos first;    ///< where it was first written
-    SourcePos again;    ///< the repetition
-  };
-  /// Every repeated key, in file order.
-  const std::vector<Duplicate>& duplicates() const { return duplicates_; }
-
  private:
   void walk(const YAML::Node& node, const std::string& path);
   std::map<std::string, SourcePos> pos_;
-  std::vector<Duplicate> duplicates_;
 };
 
 }  // namespace np::bake

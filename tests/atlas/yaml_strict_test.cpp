@@ -87,7 +87,7 @@ TEST_CASE("edit distance", "[yaml]") {
   CHECK(np::yaml::edit_distance("same", "same") == 0);
 }
 
-TEST_CASE("a key given twice is an error at the second copy", "[yaml]") {
+TEST_CASE("a key written twice is an error at the second copy", "[yaml]") {
   Loaded l("fps: 28\nname: a\nfps: 30\n");
   REQUIRE(l.doc);
   MapReader root(l.doc->root, "t.yaml", "", l.diag);
@@ -96,5 +96,5 @@ TEST_CASE("a key given twice is an error at the second copy", "[yaml]") {
   root.finish();
   REQUIRE(l.diag.size() == 1);
   CHECK(l.diag.items()[0].line == 3);
-  CHECK(l.diag.items()[0].message == "key given twice (first on line 1)");
+  CHECK(l.diag.items()[0].message == "key written twice (first at line 1)");
 }
