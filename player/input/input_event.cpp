@@ -3,8 +3,9 @@
 namespace np::input {
 namespace {
 
-constexpr std::array<std::string_view, 8> kKindNames{"wii_accel", "wii_gyro", "pad_accel", "pad_gyro",
-                                                     "button",    "pointer",  "connected", "disconnected"};
+constexpr std::array<std::string_view, 9> kKindNames{"wii_accel", "wii_gyro",  "pad_accel",
+                                                     "pad_gyro",  "button",    "pointer",
+                                                     "connected", "disconnected", "stick"};
 constexpr std::array<std::string_view, static_cast<int>(Button::kCount)> kButtonNames{
     "tilt_left", "tilt_right", "tilt_away", "tilt_near", "shake", "spatula", "reset", "quit"};
 constexpr std::array<std::string_view, 4> kSourceNames{"wiimote", "controller", "keyboard", "replay"};

@@ -24,6 +24,7 @@ enum class EventKind : std::uint8_t {
   kPointer,       ///< v = (x, y) spatula position in pan radii (-1..1, +x right, +y away), v[2] = yaw rad
   kConnected,     ///< code = Source: a device became available
   kDisconnected,  ///< code = Source: a device went away (battery, range, unplugged)
+  kStick,         ///< v = (x, y) analog stick deflection in percent of full (+x right, +y away); steers the spatula
 };
 
 /// Logical buttons. Keyboard keys, Wii Remote buttons and controller buttons map onto these in

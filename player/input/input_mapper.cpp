@@ -17,6 +17,8 @@ bool is_user_activity(const InputEvent& e, const MapperSettings& settings) {
     case EventKind::kButton:
     case EventKind::kPointer:
       return true;
+    case EventKind::kStick:
+      return std::hypot(e.v[0], e.v[1]) > settings.stick_deadzone * settings.stick_full_counts;
     case EventKind::kWiiAccel:
       return std::abs(wiimote_accel_to_pan(vec(e), settings.wiimote).norm() - g) > kAccelBand * g;
     case EventKind::kPadAccel:
@@ -70,6 +72,15 @@ void InputMapper::push(const InputEvent& e) {
       spatula_.position_m = {e.v[0] * settings_.pan_radius_m, e.v[1] * settings_.pan_radius_m, 0.0};
       spatula_.yaw_rad = e.v[2];
       break;
+    case EventKind::kStick: {
+      // Percent -> deflection; the spatula integrates it in end_frame (a velocity control).
+      Eigen::Vector2d d(e.v[0], e.v[1]);
+      d /= settings_.stick_full_counts;
+      if (d.norm() < settings_.stick_deadzone) d.setZero();
+      stick_ = d.cwiseMax(-1.0).cwiseMin(1.0);
+      if (!stick_.isZero()) activity_ = true;
+      break;
+    }
     case EventKind::kConnected:
     case EventKind::kDisconnected: {
       const auto s = static_cast<std::size_t>(e.code);
@@ -104,6 +115,13 @@ FrameInput InputMapper::end_frame(double now_s, double dt_s) {
   } else {
     out.motion = keys;
   }
+  if (!stick_.isZero() && dt_s > 0.0) {
+    // The stick steers the spatula over the floor, kept inside the pan.
+    Eigen::Vector2d p = spatula_.position_m.head<2>() + stick_ * settings_.stick_speed_m_s * dt_s;
+    const double r = p.norm();
+    if (r > settings_.pan_radius_m) p *= settings_.pan_radius_m / r;
+    spatula_.position_m.head<2>() = p;
+  }
   out.spatula = spatula_;
   out.reset = reset_;
   out.quit = quit_;
@@ -128,6 +146,7 @@ void InputMapper::reset() {
     imu->last_accel_t_s = -1.0;
   }
   spatula_ = SpatulaCommand{};
+  stick_.setZero();
 }
 
 }  // namespace np::input

@@ -20,6 +20,12 @@ struct MapperSettings {
   TiltFilterSettings filter;
   KeyboardMotionSettings keyboard;
   double pan_radius_m = 0.1625;  ///< pointer coordinates are in pan radii
+  /// Analog stick (a controller's left stick): full deflection (stick_full_counts, percent) moves
+  /// the spatula at stick_speed_m_s;
+  /// deflections under stick_deadzone (fraction of full) are ignored, so a resting stick is still.
+  double stick_full_counts = 100.0;
+  double stick_speed_m_s = 0.20;
+  double stick_deadzone = 0.12;
   /// An IMU source drives the pan while its last accelerometer sample is younger than this (s).
   double imu_timeout_s = 0.5;
 };
@@ -80,6 +86,7 @@ class InputMapper {
   Imu pad_;
   KeyboardMotion keyboard_;
   SpatulaCommand spatula_;
+  Eigen::Vector2d stick_ = Eigen::Vector2d::Zero();  ///< stick deflection, -1..1 per axis
   std::array<bool, 4> connected_{false, false, true, false};
   bool reset_ = false;
   bool quit_ = false;

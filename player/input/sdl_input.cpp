@@ -142,6 +142,15 @@ void SdlInput::poll(double now_s, std::vector<InputEvent>& out) {
           }
         }
         break;
+      case SDL_CONTROLLERAXISMOTION:
+        // The left stick (or a Wii Remote's Nunchuk through SDL's HIDAPI driver) steers the spatula.
+        if (controller_ != nullptr && ev.caxis.which == controller_id_ &&
+            (ev.caxis.axis == SDL_CONTROLLER_AXIS_LEFTX || ev.caxis.axis == SDL_CONTROLLER_AXIS_LEFTY)) {
+          const double x = SDL_GameControllerGetAxis(controller_, SDL_CONTROLLER_AXIS_LEFTX);
+          const double y = SDL_GameControllerGetAxis(controller_, SDL_CONTROLLER_AXIS_LEFTY);
+          out.push_back(vector_event(now_s, EventKind::kStick, 100.0 * x / 32767.0, -100.0 * y / 32767.0, 0.0));
+        }
+        break;
       case SDL_CONTROLLERBUTTONDOWN:
       case SDL_CONTROLLERBUTTONUP:
         if (controller_ != nullptr && ev.cbutton.which == controller_id_) {

@@ -96,7 +96,7 @@ Trace parse_trace(const std::string& text, const std::string& file) {
     const auto kind = event_kind_from_string(tok[1].text);
     if (!kind) {
       p.fail(tok[1], "unknown event kind '" + std::string(tok[1].text) + "'",
-             "use wii_accel, wii_gyro, pad_accel, pad_gyro, button, pointer, connected or disconnected");
+             "use wii_accel, wii_gyro, pad_accel, pad_gyro, button, pointer, stick, connected or disconnected");
     }
     e.kind = *kind;
     const auto want = [&](std::size_t n, const char* usage) {
