@@ -44,4 +44,12 @@ InputEvent vector_event(double t_s, EventKind kind, double x, double y, double z
   return e;
 }
 
+InputEvent source_event(double t_s, EventKind kind, Source source) {
+  InputEvent e;
+  e.t_s = t_s;
+  e.kind = kind;
+  e.code = static_cast<int>(source);
+  return e;
+}
+
 }  // namespace np::input

@@ -64,5 +64,7 @@ std::optional<Source> source_from_string(std::string_view s);
 /// Shorthands for building events (backends, tests, scripted traces).
 InputEvent button_event(double t_s, Button b, bool down);
 InputEvent vector_event(double t_s, EventKind kind, double x, double y, double z);
+/// A kConnected / kDisconnected event for `source`.
+InputEvent source_event(double t_s, EventKind kind, Source source);
 
 }  // namespace np::input

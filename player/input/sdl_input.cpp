@@ -33,14 +33,6 @@ std::optional<Button> button_for_pad(Uint8 b) {
   }
 }
 
-InputEvent source_event(double t_s, EventKind kind) {
-  InputEvent e;
-  e.t_s = t_s;
-  e.kind = kind;
-  e.code = static_cast<int>(Source::kController);
-  return e;
-}
-
 }  // namespace
 
 SdlInput::SdlInput(PointerToPan pointer_to_pan, bool use_controllers, const std::string& reset_key)
@@ -75,7 +67,7 @@ void SdlInput::open_first_controller(double now_s, std::vector<InputEvent>& out)
     controller_ = c;
     have_sensor_base_ = false;
     controller_id_ = SDL_JoystickInstanceID(SDL_GameControllerGetJoystick(c));
-    out.push_back(source_event(now_s, EventKind::kConnected));
+    out.push_back(source_event(now_s, EventKind::kConnected, Source::kController));
   }
 }
 
@@ -118,7 +110,7 @@ void SdlInput::poll(double now_s, std::vector<InputEvent>& out) {
           SDL_GameControllerClose(controller_);
           controller_ = nullptr;
           controller_id_ = -1;
-          out.push_back(source_event(now_s, EventKind::kDisconnected));
+          out.push_back(source_event(now_s, EventKind::kDisconnected, Source::kController));
           open_first_controller(now_s, out);  // another one may be plugged in
         }
         break;

@@ -24,14 +24,6 @@ std::optional<Button> button_for(unsigned code) {
   }
 }
 
-InputEvent source_event(double t_s, EventKind kind) {
-  InputEvent e;
-  e.t_s = t_s;
-  e.kind = kind;
-  e.code = static_cast<int>(Source::kWiimote);
-  return e;
-}
-
 }  // namespace
 
 static unsigned key_code_for(const std::string& name) {
@@ -76,7 +68,7 @@ bool WiimoteSource::try_open(const char* syspath, double now_s, std::vector<Inpu
     xwii_iface_set_mp_normalization(dev, n[0], n[1], n[2], settings_.mp_calibration_factor);
   }
   have_base_ = false;
-  out.push_back(source_event(now_s, EventKind::kConnected));
+  out.push_back(source_event(now_s, EventKind::kConnected, Source::kWiimote));
   return true;
 }
 
@@ -84,7 +76,7 @@ void WiimoteSource::close_device(double now_s, std::vector<InputEvent>& out) {
   xwii_iface_unref(iface_);
   iface_ = nullptr;
   has_motion_plus_ = false;
-  out.push_back(source_event(now_s, EventKind::kDisconnected));
+  out.push_back(source_event(now_s, EventKind::kDisconnected, Source::kWiimote));
   last_scan_s_ = -1e9;  // look again at once: a remote that re-pairs shows up as a new device
 }
 
