@@ -12,6 +12,7 @@
 #include "bake/clip/clip_io.hpp"
 #include "tests/bake/render/clip_fixtures.hpp"
 #include "tests/support/run_command.hpp"
+#include "tests/support/scenes.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace {
@@ -183,19 +184,8 @@ TEST_CASE("bake info rejects an atlas with a missing page", "[e2e][render][info]
 
 TEST_CASE("bake run simulates, renders and previews into one directory", "[e2e][render][run]") {
   np::test::TempDir dir("e2e-run");
-  const fs::path scene = dir.write("tiny.yaml",
-                                   "scene: {name: tiny, seed: 11, duration_s: 0.5, fps: 28}\n"
-                                   "pan: {radius_m: 0.08, wall_height_m: 0.04}\n"
-                                   "noodles:\n"
-                                   "  count: 4\n"
-                                   "  masses_per_noodle: 5\n"
-                                   "  length_m: 0.06\n"
-                                   "  diameter_m: 0.002\n"
-                                   "  mass_kg: 0.0003\n"
-                                   "tools:\n"
-                                   "  - {radius_m: 0.004, height_m: 0.05, path: {kind: circle, radius_m: 0.03, period_s: 1.0}}\n"
-                                   "solver: {integrator: xpbd, dt_s: 0.008928571428571428, substeps: 2}\n"
-                                   "render: {frame_size_px: 48, supersample: 1}\n");
+  const fs::path scene =
+      dir.write("tiny.yaml", np::test::tiny_scene("", "render: {frame_size_px: 48, supersample: 1}\n", "0.5"));
   const auto r = run_command({bake(), "run", scene.string(), "-o", (dir / "out").string(), "--progress", "none"});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);

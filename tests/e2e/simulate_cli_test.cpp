@@ -23,6 +23,7 @@
 #include "atlas/diagnostics.hpp"
 #include "bake/clip/clip_io.hpp"
 #include "tests/support/run_command.hpp"
+#include "tests/support/scenes.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace {
@@ -32,22 +33,7 @@ using np::test::run_command;
 
 std::string bake() { return (np::test::binary_dir() / "bake/cli/bake").string(); }
 
-/// 4 noodles x 5 masses, a circling chopstick, 1 s at 28 fps (28 frames), checkpoints every 0.2 s.
-std::string tiny_scene(const std::string& extra_noodles = "") {
-  return "scene: {name: tiny, seed: 11, duration_s: 1.0, fps: 28}\n"
-         "pan: {radius_m: 0.08, wall_height_m: 0.04}\n"
-         "noodles:\n"
-         "  count: 4\n"
-         "  masses_per_noodle: 5\n"
-         "  length_m: 0.06\n"
-         "  diameter_m: 0.002\n"
-         "  mass_kg: 0.0003\n" +
-         extra_noodles +
-         "tools:\n"
-         "  - {radius_m: 0.004, height_m: 0.05, path: {kind: circle, radius_m: 0.03, period_s: 1.0}}\n"
-         "solver: {integrator: xpbd, dt_s: 0.008928571428571428, substeps: 2}\n"
-         "output: {checkpoint_every_s: 0.2}\n";
-}
+using np::test::tiny_scene;  // 1 s at 28 fps (28 frames), checkpoints every 0.2 s
 
 /// Every dataset of an HDF5 file as raw bytes in its file type, by path; plus every root attribute.
 std::map<std::string, std::string> dump_datasets(const fs::path& path) {
