@@ -236,7 +236,8 @@ int run_simulate(const SimulateArgs& args, const CommonOptions& common) {
   while (writer->frame_count() < frames_total) {
     frame_start = state;
     for (int s = 0; s < steps_per_frame && !interrupted; ++s) {
-      sim::step(model, state, scratch, stats);
+      sim::step(model, state, scratch, stats,
+                s + 1 == steps_per_frame ? sim::StatsDetail::kAll : sim::StatsDetail::kCheap);
       interrupted = interrupt_requested();
     }
     if (interrupted) break;

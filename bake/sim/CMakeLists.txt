@@ -12,7 +12,6 @@ add_library(np_sim
   broadphase.cpp
   broadphase_brute.cpp
   broadphase_grid.cpp
-  segment_distance.cpp
   narrowphase.cpp
   contact_impulse.cpp
   contact_thesis.cpp

@@ -1,7 +1,9 @@
 // The default contact response (SPEC A4, "better default"): along the closest-point normal with
 // barycentric weights, in two parts per substep as in XPBD with velocity-level restitution
 // (Mueller et al. 2020):
-//   positions:  C = n . (p_a - p_b) - D >= 0, solved Gauss-Seidel in sorted pair order;
+//   positions:  C = n . (p_a - p_b) - D >= 0, solved Gauss-Seidel in sorted pair order, for the
+//               contacts found at the step's start (barycentric points and normal fixed for the
+//               step: for crossing axes n . (p_a - p_b) is their distance wherever they slide);
 //   velocities: relative normal velocity set to -e times the incoming one, Coulomb friction
 //               bounded by mu times the normal velocity change.
 // Tools are infinite-mass bodies (weight 0). Their contacts are solved first and noodle pairs
@@ -100,22 +102,22 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
       ++active;
     }
   }
-  for (auto& wb : w.workers) {
-    for (Contact& c : wb.contacts) {
-      const Eigen::Index ia = m.seg_mass[uz(c.a)];
-      const Eigen::Index ib = m.seg_mass[uz(c.b)];
-      const double C = c.n.dot(lerp(st.x, ia, c.s) - lerp(st.x, ib, c.t)) - D;
-      c.active = C < 0.0;
-      if (!c.active) continue;
-      c.pinned = pins(m, st, w, ia, ib, c.n);
-      const Weights wt = contact_weights(wi, c.pinned);
-      const double W = wt.sum(c.s, c.t);
-      if (W <= 0.0) continue;
-      const double dl = -C / W;
-      apply2(st.x, ia, c.s, wt.a0, wt.a1, c.n, dl);
-      apply2(st.x, ib, c.t, wt.b0, wt.b1, c.n, -dl);
-      ++active;
-    }
+  for (Contact& c : w.contacts) {
+    const Eigen::Index ia = m.seg_mass[uz(c.a)];
+    const Eigen::Index ib = m.seg_mass[uz(c.b)];
+    const double C = c.n.dot(lerp(st.x, ia, c.s) - lerp(st.x, ib, c.t)) - D;
+    c.active = C < 0.0;
+    if (!c.active) continue;
+    // The approach speed before any response of this substep (velocities change only later).
+    c.vn_pre = c.n.dot(lerp(st.v, ia, c.s) - lerp(st.v, ib, c.t));
+    c.pinned = pins(m, st, w, ia, ib, c.n);
+    const Weights wt = contact_weights(wi, c.pinned);
+    const double W = wt.sum(c.s, c.t);
+    if (W <= 0.0) continue;
+    const double dl = -C / W;
+    apply2(st.x, ia, c.s, wt.a0, wt.a1, c.n, dl);
+    apply2(st.x, ib, c.t, wt.b0, wt.b1, c.n, -dl);
+    ++active;
   }
   for (std::int32_t k : w.held) w.held_n.col(k).setZero();
   w.held.clear();
@@ -149,11 +151,10 @@ void impulse_velocities(const Model& m, State& st, Scratch::Impl& w) {
     apply2(st.v, ia, s, wt.a0, wt.a1, dir, dvt / W);
     if (!v_tool) apply2(st.v, ib, t, wt.b0, wt.b1, dir, -dvt / W);
   };
-  for (auto& wb : w.workers)
-    for (const Contact& c : wb.contacts)
-      if (c.active)
-        resolve(m.seg_mass[uz(c.a)], c.s, m.seg_mass[uz(c.b)], c.t, contact_weights(wi, c.pinned), c.n, c.vn_pre,
-                nullptr);
+  for (const Contact& c : w.contacts)
+    if (c.active)
+      resolve(m.seg_mass[uz(c.a)], c.s, m.seg_mass[uz(c.b)], c.t, contact_weights(wi, c.pinned), c.n, c.vn_pre,
+              nullptr);
   const Weights tool_side{wi, wi, 0.0, 0.0};
   for (auto& wb : w.workers)
     for (const ToolContact& c : wb.tool_contacts)

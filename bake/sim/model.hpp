@@ -84,9 +84,31 @@ class Scratch {
   std::unique_ptr<Impl> impl_;
 };
 
+/// What `step` measures into Stats. kAll: everything. kCheap: all but the interpenetration
+/// count, which needs a pair query of its own (Stats::interpenetrations is then -1). A bake
+/// counts on the last step of each frame, the step whose stats the clip records.
+enum class StatsDetail { kAll, kCheap };
+
 /// Advances `state` by one step of `step_dt_s(model)` (with the model's substeps). Pure,
 /// deterministic, allocation-free after the first call, never throws.
-void step(const Model& model, State& state, Scratch& scratch, Stats& stats);
+void step(const Model& model, State& state, Scratch& scratch, Stats& stats,
+          StatsDetail detail = StatsDetail::kAll);
+
+/// Where a step's time goes, summed over the steps taken while profiling was on (bench_sim
+/// --phases). Profiling reads the clock around each phase; it never changes the results.
+struct PhaseTimes {
+  static constexpr int kCount = 7;
+  static constexpr std::array<const char*, kCount> kNames = {"broad", "integrate", "tools", "narrow",
+                                                              "solve", "pan", "stats"};
+  std::array<double, kCount> seconds{};  ///< s per phase, in kNames order
+  std::int64_t broad_queries = 0;        ///< broad-phase queries run (at most one per substep)
+  std::int64_t substeps = 0;             ///< substeps timed
+  std::int64_t steps = 0;                ///< steps timed
+  std::int64_t pairs = 0;                ///< candidate pairs, summed over the steps
+  std::int64_t contacts = 0;             ///< contact candidates (impulse model), summed over the steps
+};
+void set_profiling(Scratch& scratch, bool on);
+PhaseTimes phase_times(Scratch& scratch);
 
 /// Centre of gravity of all masses, m.
 Eigen::Vector3d centroid(const State& state);

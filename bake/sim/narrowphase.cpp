@@ -5,6 +5,8 @@
 // have already passed through each other (a speculative contact: no tunnelling).
 #include <algorithm>
 
+#include <Eigen/Geometry>
+
 #include "bake/sim/segment_distance.hpp"
 #include "bake/sim/step_phases.hpp"
 
@@ -76,7 +78,56 @@ void narrow_phase(const Model& m, const State& st, Scratch::Impl& w) {
     }
   }, 512);
 
+  tool_narrow_phase(m, st, w);
+}
+
+void contact_candidates(const Model& m, const State& st, Scratch::Impl& w) {
+  const double D = m.contact_distance_m;
+  // Bounding spheres at the step's start: a cheap reject before the closest points.
+  w.pool.run(m.segments, [&](int, std::int64_t b, std::int64_t e) {
+    for (auto g = b; g < e; ++g) {
+      const Eigen::Index i = m.seg_mass[uz(g)];
+      const Eigen::Vector3d mid = 0.5 * (st.x.col(i) + st.x.col(i + 1));
+      w.sphere[uz(g)] = {mid.x(), mid.y(), mid.z(), 0.5 * (st.x.col(i + 1) - st.x.col(i)).norm() + w.reach[uz(g)]};
+    }
+  }, 512);
+  for (auto& wb : w.workers) wb.contacts.clear();
+  w.pool.run(static_cast<std::int64_t>(w.pairs.size()), [&](int worker, std::int64_t b, std::int64_t e) {
+    auto& list = w.workers[uz(worker)].contacts;
+    for (auto k = b; k < e; ++k) {
+      const SegmentPair pr = w.pairs[uz(k)];
+      const auto& sa = w.sphere[uz(pr.a)];
+      const auto& sb = w.sphere[uz(pr.b)];
+      const double reach = sa[3] + sb[3] + D;
+      const double dx = sa[0] - sb[0], dy = sa[1] - sb[1], dz = sa[2] - sb[2];
+      if (dx * dx + dy * dy + dz * dz >= reach * reach) continue;
+      const Eigen::Index ia = m.seg_mass[uz(pr.a)];
+      const Eigen::Index ib = m.seg_mass[uz(pr.b)];
+      const SegmentClosest c0 = closest_points(st.x.col(ia), st.x.col(ia + 1), st.x.col(ib), st.x.col(ib + 1));
+      if (c0.distance >= D + w.reach[uz(pr.a)] + w.reach[uz(pr.b)]) continue;
+      Contact c;
+      c.a = pr.a;
+      c.b = pr.b;
+      c.s = c0.s;
+      c.t = c0.t;
+      // Axes that touch exactly: the normal of the two directions, else up.
+      const Eigen::Vector3d da = st.x.col(ia + 1) - st.x.col(ia);
+      const Eigen::Vector3d db = st.x.col(ib + 1) - st.x.col(ib);
+      const Eigen::Vector3d across = da.cross(db);
+      c.n = safe_normal(c0.delta, c0.distance, across);
+      c.d0 = c0.distance;
+      c.d1 = c0.distance;
+      list.push_back(c);
+    }
+  }, 512);
+  w.contacts.clear();
+  for (auto& wb : w.workers) w.contacts.insert(w.contacts.end(), wb.contacts.begin(), wb.contacts.end());
+}
+
+void tool_narrow_phase(const Model& m, const State& st, Scratch::Impl& w) {
   // Tools: vertical axis segments (foot at z = 0) against every segment, by a box test.
+  const double D = m.contact_distance_m;
+  const bool thesis = m.spec.contact.model == ContactModel::kThesis;
   for (auto& wb : w.workers) wb.tool_contacts.clear();
   if (m.tools == 0) return;
   w.pool.run(m.segments, [&](int worker, std::int64_t b, std::int64_t e) {

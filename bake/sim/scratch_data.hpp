@@ -54,17 +54,17 @@ struct ToolContact {
   bool active = false;
 };
 
-/// Uniform-grid (spatial hash, Teschner et al. 2003) buffers, rebuilt for each query.
+/// Dense uniform-grid buffers (broadphase_grid), rebuilt for each query.
 struct GridScratch {
   std::vector<std::array<std::int32_t, 6>> range;  ///< [G] cell range lo xyz, hi xyz (inclusive)
-  std::vector<std::int64_t> entry_begin;           ///< [G+1] first entry of each segment
-  std::vector<std::uint64_t> entry_key;            ///< [E] packed cell coordinates
-  std::vector<std::int32_t> entry_seg;             ///< [E]
-  std::vector<std::uint64_t> sorted_key;           ///< [E] entries grouped by hash bucket
-  std::vector<std::int32_t> sorted_seg;            ///< [E]
-  std::vector<std::int64_t> bucket_begin;          ///< [B+1]
+  std::vector<std::int32_t> cell_begin;            ///< [cells+1] first entry of each cell
+  std::vector<std::int32_t> cursor;                ///< [cells] fill cursors
+  std::vector<std::int32_t> cell_seg;              ///< [E] segments, grouped by cell
   std::vector<std::int32_t> oversize;              ///< segments too large or non-finite for cells
-  std::uint64_t bucket_mask = 0;                   ///< B - 1, B a power of two
+  std::array<double, 3> origin{};                  ///< m, lower corner of cell (0, 0, 0)
+  std::array<std::int32_t, 3> dims{};              ///< cells per axis
+  double inv_cell = 0.0;                           ///< 1/m
+  std::int64_t max_cells = 0;                      ///< capacity of cell_begin - 1
 };
 
 /// Per-worker outputs, merged in worker order.
@@ -99,10 +99,14 @@ struct Scratch::Impl {
   std::vector<std::array<double, 4>> sphere;
   GridScratch grid;
   std::vector<WorkerBuffers> workers;  ///< [threads]
-  std::vector<SegmentPair> pairs;      ///< this step's candidate pairs, sorted
+  std::vector<SegmentPair> pairs;      ///< candidate pairs, sorted
+  std::vector<double> reach;           ///< [G] m, contact reach of each segment (impulse model)
+  std::vector<Contact> contacts;       ///< this step's noodle-noodle contacts, in pair order
   std::vector<SegmentPair> stat_pairs; ///< the interpenetration statistic's pairs
   std::vector<SegmentPair> oversize_pairs;
   std::int32_t last_contacts = 0;      ///< most contacts resolved in one substep of this step
+  bool profiling = false;              ///< set_profiling
+  PhaseTimes times;                    ///< accumulated while profiling
 };
 
 }  // namespace np::sim

@@ -2,9 +2,13 @@
 /// \file segment_distance.hpp
 /// Closest points of two 3-D segments (Lumelsky 1985, "On fast computation of distance between
 /// line segments"), robust for parallel and degenerate segments. Used by the narrow phase, the
-/// thesis's distance tests [3.4]/[3.5] and the interpenetration statistic.
+/// thesis's distance tests [3.4]/[3.5] and the interpenetration statistic. Inline, on raw
+/// coordinates: it is the innermost loop of every contact query.
 
 #include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
 
 namespace np::sim {
 
@@ -16,9 +20,64 @@ struct SegmentClosest {
   Eigen::Vector3d delta; ///< p - q (points from the second segment to the first)
 };
 
+/// Parameters and squared distance of the closest points of [p0, p1] and [q0, q1], each point
+/// three contiguous doubles (a column of a 3 x N matrix). `delta` receives p - q.
+inline double closest_params(const double* p0, const double* p1, const double* q0, const double* q1, double& s,
+                             double& t, double delta[3]) {
+  const double d1[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
+  const double d2[3] = {q1[0] - q0[0], q1[1] - q0[1], q1[2] - q0[2]};
+  const double r[3] = {p0[0] - q0[0], p0[1] - q0[1], p0[2] - q0[2]};
+  const double a = d1[0] * d1[0] + d1[1] * d1[1] + d1[2] * d1[2];
+  const double e = d2[0] * d2[0] + d2[1] * d2[1] + d2[2] * d2[2];
+  const double f = d2[0] * r[0] + d2[1] * r[1] + d2[2] * r[2];
+  constexpr double kTiny = 1e-20;
+  s = 0.0;
+  t = 0.0;
+  if (a <= kTiny && e <= kTiny) {
+    // both points
+  } else if (a <= kTiny) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1[0] * r[0] + d1[1] * r[1] + d1[2] * r[2];
+    if (e <= kTiny) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      // Minimise over s on the infinite line, clamp, then re-solve t and re-clamp s.
+      const double b = d1[0] * d2[0] + d1[1] * d2[1] + d1[2] * d2[2];
+      const double denom = a * e - b * b;
+      s = denom > kTiny * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  for (int k = 0; k < 3; ++k) delta[k] = (p0[k] + s * d1[k]) - (q0[k] + t * d2[k]);
+  return delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
+}
+
+/// Squared closest distance of segments i and j of a 3 x N point matrix (masses i, i+1 and
+/// j, j+1), with the parameters.
+inline double closest_params(const Eigen::Matrix3Xd& x, Eigen::Index i, Eigen::Index j, double& s, double& t,
+                             double delta[3]) {
+  const double* pi = x.data() + 3 * i;
+  const double* pj = x.data() + 3 * j;
+  return closest_params(pi, pi + 3, pj, pj + 3, s, t, delta);
+}
+
 /// Closest points between segments [p0, p1] and [q0, q1]. Deterministic: the same inputs give
 /// the same bits, whatever the caller's thread.
-SegmentClosest closest_points(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                              const Eigen::Vector3d& q0, const Eigen::Vector3d& q1);
+inline SegmentClosest closest_points(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
+                                     const Eigen::Vector3d& q1) {
+  SegmentClosest out;
+  double d[3];
+  out.distance = std::sqrt(closest_params(p0.data(), p1.data(), q0.data(), q1.data(), out.s, out.t, d));
+  out.delta = Eigen::Vector3d(d[0], d[1], d[2]);
+  return out;
+}
 
 }  // namespace np::sim

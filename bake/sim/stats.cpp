@@ -48,7 +48,7 @@ std::int32_t count_interpenetrations_exact(const Model& m, const State& st, Scra
   return count_interpenetrations(m, st, w, w.stat_pairs);
 }
 
-void compute_stats(const Model& m, const State& st, Scratch::Impl& w, Stats& stats) {
+void compute_stats(const Model& m, const State& st, Scratch::Impl& w, Stats& stats, bool interpenetrations) {
   stats.contacts = w.last_contacts;
   bool finite = true;
   double ke = 0.0;
@@ -68,9 +68,13 @@ void compute_stats(const Model& m, const State& st, Scratch::Impl& w, Stats& sta
     strain = std::isnan(s) ? strain : std::max(strain, s);
   }
   stats.max_strain = static_cast<float>(strain);
-  // Over the step's candidate pairs: a pair within D/2 now was within the step's reach at its
-  // start (tests check this equals the exact count from a fresh query).
-  stats.interpenetrations = finite ? count_interpenetrations(m, st, w, w.pairs) : 0;
+  // A fresh query on tight boxes at the final positions: exact whatever the step's schedule.
+  // It overwrites the boxes, which no later phase reads (the thesis schedule rebuilds them and
+  // the impulse schedule keeps its pairs, not its boxes).
+  if (!interpenetrations)
+    stats.interpenetrations = -1;
+  else
+    stats.interpenetrations = finite ? count_interpenetrations_exact(m, st, w) : 0;
 }
 
 }  // namespace np::sim

@@ -47,6 +47,10 @@ void broadphase_grid(const Model& model, Scratch::Impl& w, std::vector<SegmentPa
 /// Keeps the pairs of `pairs` whose axes at `x` are within the sum of the two segments' box
 /// growths (w.grow): the exact-distance version of the box test, in the same order.
 void midphase(const Model& model, Scratch::Impl& w, std::vector<SegmentPair>& pairs, const Eigen::Matrix3Xd& x);
+/// Impulse model: the contact reach of every segment over the next `dt_s` (w.reach: how far
+/// its faster mass travels in dt_s at its current speed, plus gravity's share and D/20), and
+/// w.pairs: every pair whose axes can come within D + reach_a + reach_b.
+void find_candidate_pairs(const Model& model, const State& state, Scratch::Impl& w, double dt_s);
 /// Dispatches on the model's broad phase.
 void find_pairs(const Model& model, Scratch::Impl& w, std::vector<SegmentPair>& out);
 
@@ -55,6 +59,14 @@ void find_pairs(const Model& model, Scratch::Impl& w, std::vector<SegmentPair>& 
 /// substep's start (x_prev) and at the predicted positions (x); keeps those that can touch this
 /// substep in w.workers[*].contacts / tool_contacts, in sorted pair order.
 void narrow_phase(const Model& model, const State& state, Scratch::Impl& w);
+
+/// Impulse model, once per step: closest points of every candidate pair at the step's start;
+/// keeps in w.contacts (pair order) those within D + reach_a + reach_b, with their barycentric
+/// points and normal, which every substep of the step then solves.
+void contact_candidates(const Model& model, const State& state, Scratch::Impl& w);
+/// Segments near a tool, every substep (tools move along scripted paths, not by contact):
+/// closest points at the substep's start and at the predicted positions, in segment order.
+void tool_narrow_phase(const Model& model, const State& state, Scratch::Impl& w);
 
 // ---- response (contact_impulse.cpp, contact_thesis.cpp), SPEC A4 ----
 /// Impulse model, position part: pushes every contact to distance D along its normal with
@@ -74,7 +86,8 @@ void pan_positions(const Model& model, State& state, Scratch::Impl& w);
 void pan_velocities(const Model& model, State& state, Scratch::Impl& w);
 
 // ---- stats (stats.cpp) ----
-void compute_stats(const Model& model, const State& state, Scratch::Impl& w, Stats& stats);
+/// `interpenetrations` = false skips the count (Stats::interpenetrations = -1).
+void compute_stats(const Model& model, const State& state, Scratch::Impl& w, Stats& stats, bool interpenetrations);
 /// How many of `pairs` have axes closer than D/2 (interpenetrating, SPEC issue 2 item 7).
 std::int32_t count_interpenetrations(const Model& model, const State& state, Scratch::Impl& w,
                                      const std::vector<SegmentPair>& pairs);

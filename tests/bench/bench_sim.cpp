@@ -1,7 +1,8 @@
 // bench_sim: wall time of the noodle simulation on the scenes, as CSV.
-//   bench_sim [--quick] [SCENE_FILTER]
+//   bench_sim [--quick] [--threads N] [--phases] [SCENE_FILTER]
 // Columns: scene,threads,masses,steps,wall_s,ns_per_mass_step,interpenetrations,hash
 // (interpenetrations = the max over all recorded frames, hash = state_hash at the end).
+// --phases adds, on stderr, where the time went: phase,scene,threads,name,seconds,share.
 // Scenes are built as ModelSpec here, with the library's default solver settings.
 #include <algorithm>
 #include <chrono>
@@ -53,12 +54,14 @@ std::vector<Scene> scenes(bool quick) {
 
 int main(int argc, char** argv) {
   bool quick = false;
+  bool phases = false;
   std::string filter;
   std::vector<int> thread_counts = {1, 2};
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) quick = true;
+    else if (std::strcmp(argv[i], "--phases") == 0) phases = true;
     else if (std::strcmp(argv[i], "--help") == 0) {
-      std::printf("usage: bench_sim [--quick] [--threads N] [SCENE_FILTER]\n");
+      std::printf("usage: bench_sim [--quick] [--threads N] [--phases] [SCENE_FILTER]\n");
       return 0;
     } else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) thread_counts = {std::atoi(argv[++i])};
     else filter = argv[i];
@@ -73,10 +76,13 @@ int main(int argc, char** argv) {
       np::sim::State state = np::sim::initial_state(*model);
       np::sim::Scratch scratch(*model, threads);
       np::sim::Stats stats;
+      np::sim::set_profiling(scratch, phases);
       int worst = 0;
       const auto t0 = std::chrono::steady_clock::now();
       for (long f = 0; f < frames; ++f) {
-        for (int k = 0; k < per_frame; ++k) np::sim::step(*model, state, scratch, stats);
+        for (int k = 0; k < per_frame; ++k)
+          np::sim::step(*model, state, scratch, stats,
+                        k + 1 == per_frame ? np::sim::StatsDetail::kAll : np::sim::StatsDetail::kCheap);
         worst = std::max(worst, static_cast<int>(stats.interpenetrations));
         if (!stats.finite) break;
       }
@@ -87,6 +93,17 @@ int main(int argc, char** argv) {
                   wall * 1e9 / (double(P) * double(std::max(steps, 1L))), worst,
                   static_cast<unsigned long long>(np::sim::state_hash(state)));
       std::fflush(stdout);
+      if (phases) {
+        const np::sim::PhaseTimes pt = np::sim::phase_times(scratch);
+        for (int k = 0; k < np::sim::PhaseTimes::kCount; ++k)
+          std::fprintf(stderr, "phase,%s,%d,%s,%.4f,%.3f\n", sc.name, threads, np::sim::PhaseTimes::kNames[k],
+                       pt.seconds[k], pt.seconds[k] / wall);
+        std::fprintf(stderr, "phase,%s,%d,broad_queries_per_substep,%.3f,\n", sc.name, threads,
+                     double(pt.broad_queries) / double(std::max<std::int64_t>(pt.substeps, 1)));
+        const double steps = double(std::max<std::int64_t>(pt.steps, 1));
+        std::fprintf(stderr, "phase,%s,%d,pairs_per_step,%.0f,\nphase,%s,%d,contacts_per_step,%.0f,\n", sc.name,
+                     threads, double(pt.pairs) / steps, sc.name, threads, double(pt.contacts) / steps);
+      }
     }
   }
   return 0;
