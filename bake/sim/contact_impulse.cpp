@@ -8,8 +8,14 @@
 //               bounded by mu times the normal velocity change.
 // Tools are infinite-mass bodies (weight 0). Their contacts are solved first and noodle pairs
 // after, so that a noodle a tool drives into another shares the push rather than passing through.
+// Noodle contacts are solved in groups (group_contacts): slabs of the pan along x, then the
+// slabs' boundaries, so that the groups of one phase touch disjoint masses and run in parallel
+// with the same bits for every thread count.
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <cstdio>
+#include <cstdlib>
 
 #include "bake/sim/step_phases.hpp"
 
@@ -81,7 +87,83 @@ Eigen::Vector3d tool_point(const Model& m, const State& st, const ToolContact& c
   return st.tool.col(c.tool) + Eigen::Vector3d(0.0, 0.0, c.t * m.spec.tools[uz(c.tool)].height_m);
 }
 
+// Below this many contacts the groups run on the calling thread (the result is the same).
+constexpr std::size_t kMinParallelContacts = 2048;
+
+// Calls f(worker, contact) for every noodle contact, group by group (group_contacts): the
+// slabs' interiors in parallel, then the even and the odd slab boundaries, then the rest. The
+// groups of one phase share no mass, so the order among them never changes a bit.
+template <class F>
+void for_each_contact(Scratch::Impl& w, F&& f) {
+  const bool parallel = w.contacts.size() >= kMinParallelContacts;
+  auto phase = [&](int first, int count, int stride) {
+    w.pool.run(count, [&](int worker, std::int64_t b, std::int64_t e) {
+      for (auto j = b; j < e; ++j) {
+        const auto g = uz(first + j * stride);
+        for (auto k = w.contact_group[g]; k < w.contact_group[g + 1]; ++k) f(worker, w.contacts[uz(k)]);
+      }
+    }, parallel ? 1 : std::int64_t{1} << 40);
+  };
+  phase(0, kContactSlabs, 1);                                 // interiors
+  phase(kContactSlabs, kContactSlabs / 2, 2);                 // boundaries 0, 2, 4, ...
+  phase(kContactSlabs + 1, (kContactSlabs - 1) / 2, 2);       // boundaries 1, 3, 5, ...
+  phase(2 * kContactSlabs - 1, 1, 1);                         // contacts spanning more
+}
+
 }  // namespace
+
+void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
+  // Slabs along x holding equal shares of the contacts: a histogram of the contacts' x (at the
+  // positions they were found at) over the pile's extent, cut at its quantiles. Integer counts
+  // only, so the slabs are the same for every thread count.
+  constexpr int kBins = 256;
+  double x_lo = std::numeric_limits<double>::infinity();
+  double x_hi = -x_lo;
+  for (const auto& wb : w.workers)
+    for (const Contact& c : wb.contacts) {
+      const double x = st.x(0, m.seg_mass[uz(c.a)]);
+      x_lo = std::min(x_lo, x);
+      x_hi = std::max(x_hi, x);
+    }
+  const double inv_bin = x_hi > x_lo ? kBins / (x_hi - x_lo) : 0.0;
+  auto bin = [&](Eigen::Index i) {
+    const double f = std::floor((st.x(0, i) - x_lo) * inv_bin);
+    return static_cast<int>(std::clamp(f, 0.0, double(kBins - 1)));
+  };
+  std::array<std::int64_t, kBins> hist{};
+  std::int64_t total = 0;
+  for (const auto& wb : w.workers)
+    for (const Contact& c : wb.contacts) ++hist[uz(bin(m.seg_mass[uz(c.a)]))], ++total;
+  std::array<std::uint8_t, kBins> slab_of_bin{};
+  std::int64_t before = 0;
+  for (int b = 0; b < kBins; ++b) {
+    slab_of_bin[uz(b)] = static_cast<std::uint8_t>(std::min<std::int64_t>(kContactSlabs - 1, before * kContactSlabs / std::max<std::int64_t>(total, 1)));
+    before += hist[uz(b)];
+  }
+  auto slab = [&](Eigen::Index i) { return static_cast<int>(slab_of_bin[uz(bin(i))]); };
+  auto group_of = [&](const Contact& c) {
+    const Eigen::Index ia = m.seg_mass[uz(c.a)];
+    const Eigen::Index ib = m.seg_mass[uz(c.b)];
+    const int s0 = slab(ia), s1 = slab(ia + 1), s2 = slab(ib), s3 = slab(ib + 1);
+    const int lo = std::min(std::min(s0, s1), std::min(s2, s3));
+    const int hi = std::max(std::max(s0, s1), std::max(s2, s3));
+    if (hi == lo) return lo;                        // interior of slab lo
+    if (hi == lo + 1) return kContactSlabs + lo;    // boundary between lo and lo + 1
+    return 2 * kContactSlabs - 1;                   // wider (rare)
+  };
+  // Counting sort by group; within a group the contacts stay in pair order.
+  std::array<std::int64_t, kContactGroups + 1> count{};
+  for (auto& wb : w.workers)
+    for (Contact& c : wb.contacts) {
+      c.group = static_cast<std::uint8_t>(group_of(c));
+      ++count[c.group + 1u];
+    }
+  for (int g = 0; g < kContactGroups; ++g) count[uz(g) + 1] += count[uz(g)];
+  w.contact_group = count;
+  w.contacts.resize(uz(count[kContactGroups]));
+  for (auto& wb : w.workers)
+    for (const Contact& c : wb.contacts) w.contacts[uz(count[c.group]++)] = c;
+}
 
 void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
   const double D = m.contact_distance_m;
@@ -102,23 +184,40 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
       ++active;
     }
   }
-  for (Contact& c : w.contacts) {
+  for (auto& wb : w.workers) wb.count = 0;
+  for_each_contact(w, [&](int worker, Contact& c) {
     const Eigen::Index ia = m.seg_mass[uz(c.a)];
     const Eigen::Index ib = m.seg_mass[uz(c.b)];
     const double C = c.n.dot(lerp(st.x, ia, c.s) - lerp(st.x, ib, c.t)) - D;
     c.active = C < 0.0;
-    if (!c.active) continue;
+    if (!c.active) return;
     // The approach speed before any response of this substep (velocities change only later).
     c.vn_pre = c.n.dot(lerp(st.v, ia, c.s) - lerp(st.v, ib, c.t));
     c.pinned = pins(m, st, w, ia, ib, c.n);
     const Weights wt = contact_weights(wi, c.pinned);
     const double W = wt.sum(c.s, c.t);
-    if (W <= 0.0) continue;
+    if (W <= 0.0) return;
     const double dl = -C / W;
     apply2(st.x, ia, c.s, wt.a0, wt.a1, c.n, dl);
     apply2(st.x, ib, c.t, wt.b0, wt.b1, c.n, -dl);
-    ++active;
-  }
+    ++w.workers[uz(worker)].count;
+  });
+  for (const auto& wb : w.workers) active += static_cast<std::int32_t>(wb.count);
+  // A second pass over the contacts the first one acted on: in a pile one pass leaves a noodle
+  // squeezed between two others pushed back in by the second correction (stacks converge slowly
+  // under Gauss-Seidel); the active contacts are the few that need it.
+  for_each_contact(w, [&](int, Contact& c) {
+    if (!c.active) return;
+    const Eigen::Index ia = m.seg_mass[uz(c.a)];
+    const Eigen::Index ib = m.seg_mass[uz(c.b)];
+    const double C = c.n.dot(lerp(st.x, ia, c.s) - lerp(st.x, ib, c.t)) - D;
+    if (C >= 0.0) return;
+    const Weights wt = contact_weights(wi, c.pinned);
+    const double W = wt.sum(c.s, c.t);
+    if (W <= 0.0) return;
+    apply2(st.x, ia, c.s, wt.a0, wt.a1, c.n, -C / W);
+    apply2(st.x, ib, c.t, wt.b0, wt.b1, c.n, C / W);
+  });
   for (std::int32_t k : w.held) w.held_n.col(k).setZero();
   w.held.clear();
   w.last_contacts = std::max(w.last_contacts, active);
@@ -151,10 +250,11 @@ void impulse_velocities(const Model& m, State& st, Scratch::Impl& w) {
     apply2(st.v, ia, s, wt.a0, wt.a1, dir, dvt / W);
     if (!v_tool) apply2(st.v, ib, t, wt.b0, wt.b1, dir, -dvt / W);
   };
-  for (const Contact& c : w.contacts)
+  for_each_contact(w, [&](int, const Contact& c) {
     if (c.active)
       resolve(m.seg_mass[uz(c.a)], c.s, m.seg_mass[uz(c.b)], c.t, contact_weights(wi, c.pinned), c.n, c.vn_pre,
               nullptr);
+  });
   const Weights tool_side{wi, wi, 0.0, 0.0};
   for (auto& wb : w.workers)
     for (const ToolContact& c : wb.tool_contacts)

@@ -120,8 +120,7 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w) {
       list.push_back(c);
     }
   }, 512);
-  w.contacts.clear();
-  for (auto& wb : w.workers) w.contacts.insert(w.contacts.end(), wb.contacts.begin(), wb.contacts.end());
+  group_contacts(m, st, w);
 }
 
 void tool_narrow_phase(const Model& m, const State& st, Scratch::Impl& w) {

@@ -39,7 +39,14 @@ struct Contact {
   double vn_pre = 0.0;    ///< m/s, n . (v_a - v_b) before the response
   bool active = false;    ///< the response acted on this contact
   std::uint8_t pinned = 0;///< bits a0, a1, b0, b1: masses the floor holds against this contact
+  std::uint8_t group = 0; ///< solve group (group_contacts)
 };
+
+/// Solve groups of the impulse model's noodle contacts: kContactSlabs slabs of the pan along x
+/// (contacts whose four masses lie in one slab), the kContactSlabs - 1 boundaries between them
+/// (masses in two neighbouring slabs), and one group for the rest.
+constexpr int kContactSlabs = 8;
+constexpr int kContactGroups = 2 * kContactSlabs;
 
 /// A noodle-tool contact of one substep (the tool has infinite mass, SPEC A5).
 struct ToolContact {
@@ -101,7 +108,9 @@ struct Scratch::Impl {
   std::vector<WorkerBuffers> workers;  ///< [threads]
   std::vector<SegmentPair> pairs;      ///< candidate pairs, sorted
   std::vector<double> reach;           ///< [G] m, contact reach of each segment (impulse model)
-  std::vector<Contact> contacts;       ///< this step's noodle-noodle contacts, in pair order
+  std::vector<Contact> contacts;       ///< the noodle contacts being solved, by group, each
+                                       ///< group in pair order
+  std::array<std::int64_t, kContactGroups + 1> contact_group{};  ///< first contact of each group
   std::vector<SegmentPair> stat_pairs; ///< the interpenetration statistic's pairs
   std::vector<SegmentPair> oversize_pairs;
   std::int32_t last_contacts = 0;      ///< most contacts resolved in one substep of this step

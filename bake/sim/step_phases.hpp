@@ -69,6 +69,9 @@ void contact_candidates(const Model& model, const State& state, Scratch::Impl& w
 void tool_narrow_phase(const Model& model, const State& state, Scratch::Impl& w);
 
 // ---- response (contact_impulse.cpp, contact_thesis.cpp), SPEC A4 ----
+/// Impulse model: w.contacts from the workers' contact lists, ordered by solve group (slabs of
+/// the pan along x, then slab boundaries; each group in pair order), w.contact_group.
+void group_contacts(const Model& model, const State& state, Scratch::Impl& w);
 /// Impulse model, position part: pushes every contact to distance D along its normal with
 /// barycentric weights, in sorted pair order (Gauss-Seidel), tools last.
 void impulse_positions(const Model& model, State& state, Scratch::Impl& w);

@@ -1,6 +1,20 @@
+// Workers wait for a job by spinning briefly on the generation counter (a step's phases follow
+// each other within microseconds, so a sleeping worker would cost a futex wake per phase), then
+// block on it with std::atomic::wait. The caller spins on the pending count the same way.
 #include "bake/sim/thread_pool.hpp"
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#define NP_CPU_RELAX() _mm_pause()
+#else
+#define NP_CPU_RELAX() ((void)0)
+#endif
+
 namespace np::sim {
+namespace {
+// About 50-100 microseconds of spinning before a worker blocks.
+constexpr int kSpinIterations = 1 << 14;
+}  // namespace
 
 ThreadPool::ThreadPool(int threads) : threads_(threads < 1 ? 1 : threads) {
   workers_.reserve(static_cast<std::size_t>(threads_ - 1));
@@ -8,51 +22,46 @@ ThreadPool::ThreadPool(int threads) : threads_(threads < 1 ? 1 : threads) {
 }
 
 ThreadPool::~ThreadPool() {
-  {
-    std::lock_guard lock(mutex_);
-    stop_ = true;
-  }
-  start_cv_.notify_all();
+  stop_.store(true, std::memory_order_relaxed);
+  generation_.fetch_add(1, std::memory_order_release);
+  generation_.notify_all();
   for (auto& t : workers_) t.join();
 }
 
 void ThreadPool::dispatch(Job job, void* ctx, std::int64_t n) {
-  {
-    std::lock_guard lock(mutex_);
-    job_ = job;
-    ctx_ = ctx;
-    n_ = n;
-    pending_ = threads_ - 1;
-    ++generation_;
-  }
-  start_cv_.notify_all();
+  job_ = job;
+  ctx_ = ctx;
+  n_ = n;
+  pending_.store(threads_ - 1, std::memory_order_relaxed);
+  generation_.fetch_add(1, std::memory_order_release);  // publishes job_, ctx_, n_
+  generation_.notify_all();
   job(ctx, 0, 0, range_begin(n, 1));
-  std::unique_lock lock(mutex_);
-  done_cv_.wait(lock, [this] { return pending_ == 0; });
+  for (int spin = 0; pending_.load(std::memory_order_acquire) != 0; ++spin) {
+    if (spin < kSpinIterations) {
+      NP_CPU_RELAX();
+    } else {
+      const int left = pending_.load(std::memory_order_acquire);
+      if (left != 0) pending_.wait(left, std::memory_order_acquire);
+    }
+  }
 }
 
 void ThreadPool::worker_main(int worker) {
   std::uint64_t seen = 0;
   for (;;) {
-    Job job;
-    void* ctx;
-    std::int64_t n;
-    {
-      std::unique_lock lock(mutex_);
-      start_cv_.wait(lock, [&] { return stop_ || generation_ != seen; });
-      if (stop_) return;
-      seen = generation_;
-      job = job_;
-      ctx = ctx_;
-      n = n_;
+    std::uint64_t g = generation_.load(std::memory_order_acquire);
+    for (int spin = 0; g == seen; ++spin) {
+      if (spin < kSpinIterations) {
+        NP_CPU_RELAX();
+      } else {
+        generation_.wait(seen, std::memory_order_acquire);
+      }
+      g = generation_.load(std::memory_order_acquire);
     }
-    job(ctx, worker, range_begin(n, worker), range_begin(n, worker + 1));
-    bool last;
-    {
-      std::lock_guard lock(mutex_);
-      last = --pending_ == 0;
-    }
-    if (last) done_cv_.notify_one();
+    seen = g;
+    if (stop_.load(std::memory_order_relaxed)) return;
+    job_(ctx_, worker, range_begin(n_, worker), range_begin(n_, worker + 1));
+    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) pending_.notify_one();
   }
 }
 

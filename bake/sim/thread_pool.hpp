@@ -3,11 +3,11 @@
 /// A small fixed pool of worker threads for the step's data-parallel phases. Work is split
 /// into fixed contiguous index ranges, one per worker, in worker order (no work stealing), so
 /// each phase's per-worker outputs can be merged in worker order and every thread count gives
-/// the same result. Worker 0 is the calling thread.
+/// the same result. Worker 0 is the calling thread. Idle workers spin for a moment before they
+/// block, so that a step's many short phases do not each pay for waking a thread.
 
-#include <condition_variable>
+#include <atomic>
 #include <cstdint>
-#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -53,15 +53,14 @@ class ThreadPool {
 
   int threads_ = 1;
   std::vector<std::thread> workers_;
-  std::mutex mutex_;
-  std::condition_variable start_cv_;
-  std::condition_variable done_cv_;
+  // Written by the caller before generation_ is bumped (release), read by workers after they
+  // see the new generation (acquire).
   Job job_ = nullptr;
   void* ctx_ = nullptr;
   std::int64_t n_ = 0;
-  std::uint64_t generation_ = 0;
-  int pending_ = 0;
-  bool stop_ = false;
+  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<int> pending_{0};
+  std::atomic<bool> stop_{false};
   bool force_parallel_ = false;
 };
 
