@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstdlib>
 
 #include "bake/sim/step_phases.hpp"
 
@@ -43,7 +44,17 @@ void layout(const Model& m, Scratch::Impl& w) {
     }
   }
   if (!(lo[0] <= hi[0])) lo.fill(0.0), hi.fill(0.0);  // no finite box
-  double cell = m.grid_cell_m;
+  // The cell edge follows the boxes: about the mean box edge (a box then spans 1-2 cells per
+  // axis), never below the model's (a resting segment's box). Summed in a fixed order.
+  double extent = 0.0;
+  std::int64_t finite = 0;
+  for (const Aabb& b : w.aabb) {
+    if (!finite_box(b)) continue;
+    extent += std::max({b.hi[0] - b.lo[0], b.hi[1] - b.lo[1], b.hi[2] - b.lo[2]});
+    ++finite;
+  }
+  static const double kf = std::getenv("NP_CF") ? std::atof(std::getenv("NP_CF")) : 1.0;
+  double cell = std::max(m.grid_cell_m, finite > 0 ? kf * extent / double(finite) : 0.0);
   for (;;) {
     std::int64_t cells = 1;
     for (int k = 0; k < 3; ++k) {
@@ -88,9 +99,12 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
     }
   }, 512);
 
-  // 2. Counting sort of (cell, segment) entries by cell; each cell's list stays in segment order.
+  // 2. Counting sort of the entries by cell, in parallel: each worker counts the cells of its
+  // own (contiguous, ascending) segment range, the offsets interleave the workers in order, so
+  // every cell lists its segments in ascending order whatever the thread count.
   gs.oversize.clear();
-  std::fill(gs.cell_begin.begin(), gs.cell_begin.begin() + cells + 1, 0);
+  for (std::int32_t g = 0; g < G; ++g)
+    if (gs.range[uz(g)][3] < gs.range[uz(g)][0]) gs.oversize.push_back(g);
   auto for_cells = [&](const std::array<std::int32_t, 6>& r, auto&& f) {
     for (std::int32_t z = r[2]; z <= r[5]; ++z)
       for (std::int32_t y = r[1]; y <= r[4]; ++y) {
@@ -98,22 +112,44 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
         for (std::int32_t x = r[0]; x <= r[3]; ++x) f(row + x, x, y, z);
       }
   };
-  for (std::int32_t g = 0; g < G; ++g) {
-    const auto& r = gs.range[uz(g)];
-    if (r[3] < r[0]) {
-      gs.oversize.push_back(g);
-      continue;
+  const int T = w.pool.size();
+  w.pool.run(G, [&](int worker, std::int64_t b, std::int64_t e) {
+    auto& count = gs.worker_cursor[uz(worker)];
+    std::fill(count.begin(), count.begin() + cells, 0);
+    for (auto g = b; g < e; ++g) {
+      const auto& r = gs.range[uz(g)];
+      if (r[3] < r[0]) continue;
+      for_cells(r, [&](std::int64_t c, std::int32_t, std::int32_t, std::int32_t) { ++count[uz(c)]; });
     }
-    for_cells(r, [&](std::int64_t c, std::int32_t, std::int32_t, std::int32_t) { ++gs.cell_begin[uz(c) + 1]; });
+  }, 512);
+  // Which workers ran: below the pool's threshold worker 0 alone had everything.
+  const int ran = w.pool.workers_for(G, 512);
+  std::int32_t total = 0;
+  for (std::int64_t c = 0; c < cells; ++c) {
+    gs.cell_begin[uz(c)] = total;
+    for (int k = 0; k < ran; ++k) {
+      const std::int32_t n = gs.worker_cursor[uz(k)][uz(c)];
+      gs.worker_cursor[uz(k)][uz(c)] = total;
+      total += n;
+    }
   }
-  for (std::int64_t c = 0; c < cells; ++c) gs.cell_begin[uz(c) + 1] += gs.cell_begin[uz(c)];
-  gs.cell_seg.resize(uz(gs.cell_begin[uz(cells)]));
-  std::copy(gs.cell_begin.begin(), gs.cell_begin.begin() + cells, gs.cursor.begin());
-  for (std::int32_t g = 0; g < G; ++g) {
-    const auto& r = gs.range[uz(g)];
-    if (r[3] < r[0]) continue;
-    for_cells(r, [&](std::int64_t c, std::int32_t, std::int32_t, std::int32_t) { gs.cell_seg[uz(gs.cursor[uz(c)]++)] = g; });
-  }
+  gs.cell_begin[uz(cells)] = total;
+  (void)T;
+  gs.entries.resize(uz(total));
+  w.pool.run(G, [&](int worker, std::int64_t b, std::int64_t e) {
+    auto& cursor = gs.worker_cursor[uz(worker)];
+    for (auto g = b; g < e; ++g) {
+      const auto& r = gs.range[uz(g)];
+      if (r[3] < r[0]) continue;
+      const Aabb& box = w.aabb[uz(g)];
+      for_cells(r, [&](std::int64_t c, std::int32_t, std::int32_t, std::int32_t) {
+        CellEntry& en = gs.entries[uz(cursor[uz(c)]++)];
+        en.box = box;
+        en.seg = static_cast<std::int32_t>(g);
+        en.lo = {r[0], r[1], r[2]};
+      });
+    }
+  }, 512);
 
   // 3. Queries (parallel over segments a; pairs a < b, each from its owner cell).
   for (auto& wb : w.workers) wb.pairs.clear();
@@ -127,12 +163,11 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
       for_cells(ra, [&](std::int64_t cell, std::int32_t x, std::int32_t y, std::int32_t z) {
         // A cell lists its segments in ascending order: walk from the end down to a.
         for (auto i = gs.cell_begin[uz(cell) + 1] - 1; i >= gs.cell_begin[uz(cell)]; --i) {
-          const std::int32_t c = gs.cell_seg[uz(i)];
-          if (c <= a) break;
-          const auto& rc = gs.range[uz(c)];
-          const bool owner = (std::max(ra[0], rc[0]) == x) & (std::max(ra[1], rc[1]) == y) &
-                             (std::max(ra[2], rc[2]) == z);
-          if (owner && overlap(A, w.aabb[uz(c)]) && !segments_adjacent(m, a, c)) list.push_back({a, c});
+          const CellEntry& en = gs.entries[uz(i)];
+          if (en.seg <= a) break;
+          const bool owner = (std::max(ra[0], en.lo[0]) == x) & (std::max(ra[1], en.lo[1]) == y) &
+                             (std::max(ra[2], en.lo[2]) == z);
+          if (owner & overlap(A, en.box) && !segments_adjacent(m, a, en.seg)) list.push_back({a, en.seg});
         }
       });
       // Few pairs per segment: insertion sort by b.

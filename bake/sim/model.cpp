@@ -120,6 +120,7 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   tool_prev.resize(3, model.tools);
   lambda_stretch.assign(G, 0.0);
   lambda_bend.assign(G, 0.0);
+  link_dir.assign(6 * G, 0.0);
   pan_flags.assign(uz(P), 0);
   touched.assign(uz(P), 0);
   held_n = Eigen::Matrix3Xd::Zero(3, P);
@@ -132,8 +133,8 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   grid.range.resize(G);
   grid.max_cells = static_cast<std::int64_t>(std::max<std::size_t>(16 * G, 1 << 16));
   grid.cell_begin.resize(uz(grid.max_cells) + 1);
-  grid.cursor.resize(uz(grid.max_cells));
-  grid.cell_seg.reserve(std::max<std::size_t>(8 * G, 1024));
+  grid.worker_cursor.assign(uz(pool.size()), std::vector<std::int32_t>(uz(grid.max_cells)));
+  grid.entries.reserve(std::max<std::size_t>(8 * G, 1024));
   grid.oversize.reserve(G);
   workers.resize(uz(pool.size()));
   const std::size_t per_worker = std::max<std::size_t>(16 * G / uz(pool.size()), 256);

@@ -61,12 +61,20 @@ struct ToolContact {
   bool active = false;
 };
 
+/// One segment listed in one grid cell: its box and lower cell inline, so that a query reads
+/// a cell's entries in one sweep.
+struct CellEntry {
+  Aabb box;
+  std::int32_t seg = 0;
+  std::array<std::int32_t, 3> lo{};  ///< the segment's lower cell
+};
+
 /// Dense uniform-grid buffers (broadphase_grid), rebuilt for each query.
 struct GridScratch {
   std::vector<std::array<std::int32_t, 6>> range;  ///< [G] cell range lo xyz, hi xyz (inclusive)
   std::vector<std::int32_t> cell_begin;            ///< [cells+1] first entry of each cell
-  std::vector<std::int32_t> cursor;                ///< [cells] fill cursors
-  std::vector<std::int32_t> cell_seg;              ///< [E] segments, grouped by cell
+  std::vector<std::vector<std::int32_t>> worker_cursor;  ///< [threads][cells] counts, then cursors
+  std::vector<CellEntry> entries;                  ///< [E] grouped by cell, ascending segments
   std::vector<std::int32_t> oversize;              ///< segments too large or non-finite for cells
   std::array<double, 3> origin{};                  ///< m, lower corner of cell (0, 0, 0)
   std::array<std::int32_t, 3> dims{};              ///< cells per axis
@@ -93,6 +101,8 @@ struct Scratch::Impl {
   Eigen::Matrix3Xd tool_prev;///< [3 x T] m, tool feet at the substep's start
   std::vector<double> lambda_stretch;  ///< [G] XPBD multipliers (iterations > 1)
   std::vector<double> lambda_bend;     ///< [G]
+  std::vector<double> link_dir;        ///< [6 G] XPBD: per noodle, its stretch links' unit
+                                       ///< directions, then its bend links' (xyz each)
   std::vector<std::uint8_t> pan_flags; ///< [P] bit 0: on the floor, bit 1: on the wall
   std::vector<std::uint8_t> touched;   ///< [P] thesis response re-derived this mass
   Eigen::Matrix3Xd held_n;             ///< [3 x P] unit normal of a tool holding the mass this

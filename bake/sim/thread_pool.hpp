@@ -30,7 +30,7 @@ class ThreadPool {
   template <class F>
   void run(std::int64_t n, F&& fn, std::int64_t min_per_worker = 256) {
     if (n <= 0) return;
-    if (threads_ == 1 || (!force_parallel_ && n < min_per_worker * threads_) || n < threads_) {
+    if (workers_for(n, min_per_worker) == 1) {
       fn(0, std::int64_t{0}, n);
       return;
     }
@@ -38,6 +38,13 @@ class ThreadPool {
       (*static_cast<F*>(ctx))(worker, b, e);
     };
     dispatch(trampoline, &fn, n);
+  }
+
+  /// How many workers `run(n, fn, min_per_worker)` calls (1 when it runs on the caller alone).
+  int workers_for(std::int64_t n, std::int64_t min_per_worker = 256) const {
+    if (n <= 0) return 0;
+    if (threads_ == 1 || (!force_parallel_ && n < min_per_worker * threads_) || n < threads_) return 1;
+    return threads_;
   }
 
   /// Tests: split even small ranges across workers, to exercise the parallel paths.

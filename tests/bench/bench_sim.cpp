@@ -1,8 +1,9 @@
 // bench_sim: wall time of the noodle simulation on the scenes, as CSV.
-//   bench_sim [--quick] [--threads N] [--phases] [SCENE_FILTER]
+//   bench_sim [--quick] [--threads N] [--phases] [--substeps N] [--steps-per-frame N] [SCENE_FILTER]
 // Columns: scene,threads,masses,steps,wall_s,ns_per_mass_step,interpenetrations,hash
 // (interpenetrations = the max over all recorded frames, hash = state_hash at the end).
 // --phases adds, on stderr, where the time went: phase,scene,threads,name,seconds,share.
+// --substeps and --steps-per-frame override the library's default solver settings (to explore).
 // Scenes are built as ModelSpec here, with the library's default solver settings.
 #include <algorithm>
 #include <chrono>
@@ -55,20 +56,26 @@ std::vector<Scene> scenes(bool quick) {
 int main(int argc, char** argv) {
   bool quick = false;
   bool phases = false;
+  int substeps = 0;
+  int steps_per_frame = 0;
   std::string filter;
   std::vector<int> thread_counts = {1, 2};
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) quick = true;
     else if (std::strcmp(argv[i], "--phases") == 0) phases = true;
+    else if (std::strcmp(argv[i], "--substeps") == 0 && i + 1 < argc) substeps = std::atoi(argv[++i]);
+    else if (std::strcmp(argv[i], "--steps-per-frame") == 0 && i + 1 < argc) steps_per_frame = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--help") == 0) {
-      std::printf("usage: bench_sim [--quick] [--threads N] [--phases] [SCENE_FILTER]\n");
+      std::printf("usage: bench_sim [--quick] [--threads N] [--phases] [--substeps N] [--steps-per-frame N] [SCENE_FILTER]\n");
       return 0;
     } else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) thread_counts = {std::atoi(argv[++i])};
     else filter = argv[i];
   }
   std::printf("scene,threads,masses,steps,wall_s,ns_per_mass_step,interpenetrations,hash\n");
-  for (const Scene& sc : scenes(quick)) {
+  for (Scene& sc : scenes(quick)) {
     if (!filter.empty() && std::string(sc.name).find(filter) == std::string::npos) continue;
+    if (substeps > 0) sc.spec.solver.substeps = substeps;
+    if (steps_per_frame > 0) sc.spec.solver.dt_s = 1.0 / (sc.spec.fps * steps_per_frame);
     auto model = np::sim::compile_model(sc.spec);
     const int per_frame = np::sim::steps_per_frame(*model);
     const auto frames = static_cast<long>(sc.spec.duration_s * sc.spec.fps + 0.5);
