@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <cstdlib>
 
 #include "bake/sim/step_phases.hpp"
 
@@ -53,8 +52,7 @@ void layout(const Model& m, Scratch::Impl& w) {
     extent += std::max({b.hi[0] - b.lo[0], b.hi[1] - b.lo[1], b.hi[2] - b.lo[2]});
     ++finite;
   }
-  static const double kf = std::getenv("NP_CF") ? std::atof(std::getenv("NP_CF")) : 1.0;
-  double cell = std::max(m.grid_cell_m, finite > 0 ? kf * extent / double(finite) : 0.0);
+  double cell = std::max(m.grid_cell_m, finite > 0 ? extent / double(finite) : 0.0);
   for (;;) {
     std::int64_t cells = 1;
     for (int k = 0; k < 3; ++k) {
@@ -151,11 +149,18 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
     }
   }, 512);
 
-  // 3. Queries (parallel over segments a; pairs a < b, each from its owner cell).
+  // 3. Queries, pairs a < b, each from its owner cell. Segment a tests only segments above it,
+  // so low segments cost more: chunks of segments are dealt to the workers in turn (balanced)
+  // and their pairs concatenated in chunk order (the same list for every thread count).
+  constexpr std::int32_t kChunk = 64;
+  const std::int32_t chunks = (G + kChunk - 1) / kChunk;
+  gs.chunk_pairs.resize(uz(chunks));
   for (auto& wb : w.workers) wb.pairs.clear();
-  w.pool.run(G, [&](int worker, std::int64_t b, std::int64_t e) {
+  w.pool.run_dealt(chunks, [&](int worker, std::int64_t chunk) {
     auto& list = w.workers[uz(worker)].pairs;
-    for (auto a = static_cast<std::int32_t>(b); a < e; ++a) {
+    const std::size_t chunk_first = list.size();
+    const auto a0 = static_cast<std::int32_t>(chunk) * kChunk;
+    for (std::int32_t a = a0; a < std::min(G, a0 + kChunk); ++a) {
       const auto& ra = gs.range[uz(a)];
       if (ra[3] < ra[0]) continue;
       const Aabb& A = w.aabb[uz(a)];
@@ -178,11 +183,14 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
         list[j] = p;
       }
     }
-  }, 256);
+    gs.chunk_pairs[uz(chunk)] = {worker, static_cast<std::int64_t>(chunk_first), static_cast<std::int64_t>(list.size())};
+  }, 8);
 
   out.clear();
-  for (auto& wb : w.workers) out.insert(out.end(), wb.pairs.begin(), wb.pairs.end());
-
+  for (const auto& cp : gs.chunk_pairs) {
+    const auto& list = w.workers[uz(cp.worker)].pairs;
+    out.insert(out.end(), list.begin() + cp.begin, list.begin() + cp.end);
+  }
   // 4. Oversize segments against everything (rare: fast or blown-up segments).
   if (!gs.oversize.empty()) {
     w.oversize_pairs.clear();

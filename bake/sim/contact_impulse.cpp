@@ -113,32 +113,38 @@ void for_each_contact(Scratch::Impl& w, F&& f) {
 }  // namespace
 
 void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
-  // Slabs along x holding equal shares of the contacts: a histogram of the contacts' x (at the
-  // positions they were found at) over the pile's extent, cut at its quantiles. Integer counts
-  // only, so the slabs are the same for every thread count.
+  // Slabs along x holding equal shares of the masses: a histogram of the masses' x over the
+  // pile's extent, cut at its quantiles. Integer counts and exact min/max only, so the slabs
+  // are the same for every thread count.
   constexpr int kBins = 256;
+  const int T = w.pool.size();
+  for (auto& wb : w.workers) {
+    wb.lo = std::numeric_limits<double>::infinity();
+    wb.hi = -wb.lo;
+  }
+  w.pool.run(m.masses, [&](int worker, std::int64_t b, std::int64_t e) {
+    auto& wb = w.workers[uz(worker)];
+    for (auto i = b; i < e; ++i) wb.lo = std::min(wb.lo, st.x(0, i)), wb.hi = std::max(wb.hi, st.x(0, i));
+  }, 4096);
   double x_lo = std::numeric_limits<double>::infinity();
   double x_hi = -x_lo;
-  for (const auto& wb : w.workers)
-    for (const Contact& c : wb.contacts) {
-      const double x = st.x(0, m.seg_mass[uz(c.a)]);
-      x_lo = std::min(x_lo, x);
-      x_hi = std::max(x_hi, x);
-    }
+  for (const auto& wb : w.workers) x_lo = std::min(x_lo, wb.lo), x_hi = std::max(x_hi, wb.hi);
   const double inv_bin = x_hi > x_lo ? kBins / (x_hi - x_lo) : 0.0;
   auto bin = [&](Eigen::Index i) {
     const double f = std::floor((st.x(0, i) - x_lo) * inv_bin);
     return static_cast<int>(std::clamp(f, 0.0, double(kBins - 1)));
   };
-  std::array<std::int64_t, kBins> hist{};
-  std::int64_t total = 0;
-  for (const auto& wb : w.workers)
-    for (const Contact& c : wb.contacts) ++hist[uz(bin(m.seg_mass[uz(c.a)]))], ++total;
+  for (auto& wb : w.workers) wb.hist.fill(0);
+  w.pool.run(m.masses, [&](int worker, std::int64_t b, std::int64_t e) {
+    auto& hist = w.workers[uz(worker)].hist;
+    for (auto i = b; i < e; ++i) ++hist[uz(bin(i))];
+  }, 4096);
   std::array<std::uint8_t, kBins> slab_of_bin{};
   std::int64_t before = 0;
-  for (int b = 0; b < kBins; ++b) {
-    slab_of_bin[uz(b)] = static_cast<std::uint8_t>(std::min<std::int64_t>(kContactSlabs - 1, before * kContactSlabs / std::max<std::int64_t>(total, 1)));
-    before += hist[uz(b)];
+  for (int k = 0; k < kBins; ++k) {
+    slab_of_bin[uz(k)] = static_cast<std::uint8_t>(
+        std::min<std::int64_t>(kContactSlabs - 1, before * kContactSlabs / std::max<std::int64_t>(m.masses, 1)));
+    for (const auto& wb : w.workers) before += wb.hist[uz(k)];
   }
   auto slab = [&](Eigen::Index i) { return static_cast<int>(slab_of_bin[uz(bin(i))]); };
   auto group_of = [&](const Contact& c) {
@@ -151,18 +157,36 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
     if (hi == lo + 1) return kContactSlabs + lo;    // boundary between lo and lo + 1
     return 2 * kContactSlabs - 1;                   // wider (rare)
   };
-  // Counting sort by group; within a group the contacts stay in pair order.
-  std::array<std::int64_t, kContactGroups + 1> count{};
-  for (auto& wb : w.workers)
-    for (Contact& c : wb.contacts) {
-      c.group = static_cast<std::uint8_t>(group_of(c));
-      ++count[c.group + 1u];
+  // Counting sort by group, each worker over its own list (worker lists hold ascending pair
+  // ranges), then the offsets interleave the workers in order: within a group the contacts
+  // stay in pair order whatever the thread count.
+  w.pool.run(T, [&](int, std::int64_t b, std::int64_t e) {
+    for (auto k = b; k < e; ++k) {
+      auto& wb = w.workers[uz(k)];
+      wb.group_count.fill(0);
+      for (Contact& c : wb.contacts) {
+        c.group = static_cast<std::uint8_t>(group_of(c));
+        ++wb.group_count[c.group];
+      }
     }
-  for (int g = 0; g < kContactGroups; ++g) count[uz(g) + 1] += count[uz(g)];
-  w.contact_group = count;
-  w.contacts.resize(uz(count[kContactGroups]));
-  for (auto& wb : w.workers)
-    for (const Contact& c : wb.contacts) w.contacts[uz(count[c.group]++)] = c;
+  }, 1);
+  std::int64_t total = 0;
+  for (int g = 0; g < kContactGroups; ++g) {
+    w.contact_group[uz(g)] = total;
+    for (auto& wb : w.workers) {
+      const std::int64_t n = wb.group_count[uz(g)];
+      wb.group_count[uz(g)] = total;
+      total += n;
+    }
+  }
+  w.contact_group[kContactGroups] = total;
+  w.contacts.resize(uz(total));
+  w.pool.run(T, [&](int, std::int64_t b, std::int64_t e) {
+    for (auto k = b; k < e; ++k) {
+      auto& wb = w.workers[uz(k)];
+      for (const Contact& c : wb.contacts) w.contacts[uz(wb.group_count[c.group]++)] = c;
+    }
+  }, 1);
 }
 
 void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
@@ -188,18 +212,19 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
   for_each_contact(w, [&](int worker, Contact& c) {
     const Eigen::Index ia = m.seg_mass[uz(c.a)];
     const Eigen::Index ib = m.seg_mass[uz(c.b)];
-    const double C = c.n.dot(lerp(st.x, ia, c.s) - lerp(st.x, ib, c.t)) - D;
+    const Eigen::Vector3d n = c.normal();
+    const double C = n.dot(lerp(st.x, ia, c.s) - lerp(st.x, ib, c.t)) - D;
     c.active = C < 0.0;
     if (!c.active) return;
     // The approach speed before any response of this substep (velocities change only later).
-    c.vn_pre = c.n.dot(lerp(st.v, ia, c.s) - lerp(st.v, ib, c.t));
-    c.pinned = pins(m, st, w, ia, ib, c.n);
+    c.vn_pre = n.dot(lerp(st.v, ia, c.s) - lerp(st.v, ib, c.t));
+    c.pinned = pins(m, st, w, ia, ib, n);
     const Weights wt = contact_weights(wi, c.pinned);
     const double W = wt.sum(c.s, c.t);
     if (W <= 0.0) return;
     const double dl = -C / W;
-    apply2(st.x, ia, c.s, wt.a0, wt.a1, c.n, dl);
-    apply2(st.x, ib, c.t, wt.b0, wt.b1, c.n, -dl);
+    apply2(st.x, ia, c.s, wt.a0, wt.a1, n, dl);
+    apply2(st.x, ib, c.t, wt.b0, wt.b1, n, -dl);
     ++w.workers[uz(worker)].count;
   });
   for (const auto& wb : w.workers) active += static_cast<std::int32_t>(wb.count);
@@ -210,13 +235,14 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
     if (!c.active) return;
     const Eigen::Index ia = m.seg_mass[uz(c.a)];
     const Eigen::Index ib = m.seg_mass[uz(c.b)];
-    const double C = c.n.dot(lerp(st.x, ia, c.s) - lerp(st.x, ib, c.t)) - D;
+    const Eigen::Vector3d n = c.normal();
+    const double C = n.dot(lerp(st.x, ia, c.s) - lerp(st.x, ib, c.t)) - D;
     if (C >= 0.0) return;
     const Weights wt = contact_weights(wi, c.pinned);
     const double W = wt.sum(c.s, c.t);
     if (W <= 0.0) return;
-    apply2(st.x, ia, c.s, wt.a0, wt.a1, c.n, -C / W);
-    apply2(st.x, ib, c.t, wt.b0, wt.b1, c.n, C / W);
+    apply2(st.x, ia, c.s, wt.a0, wt.a1, n, -C / W);
+    apply2(st.x, ib, c.t, wt.b0, wt.b1, n, C / W);
   });
   for (std::int32_t k : w.held) w.held_n.col(k).setZero();
   w.held.clear();
@@ -252,7 +278,7 @@ void impulse_velocities(const Model& m, State& st, Scratch::Impl& w) {
   };
   for_each_contact(w, [&](int, const Contact& c) {
     if (c.active)
-      resolve(m.seg_mass[uz(c.a)], c.s, m.seg_mass[uz(c.b)], c.t, contact_weights(wi, c.pinned), c.n, c.vn_pre,
+      resolve(m.seg_mass[uz(c.a)], c.s, m.seg_mass[uz(c.b)], c.t, contact_weights(wi, c.pinned), c.normal(), c.vn_pre,
               nullptr);
   });
   const Weights tool_side{wi, wi, 0.0, 0.0};

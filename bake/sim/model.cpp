@@ -134,6 +134,7 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   grid.max_cells = static_cast<std::int64_t>(std::max<std::size_t>(16 * G, 1 << 16));
   grid.cell_begin.resize(uz(grid.max_cells) + 1);
   grid.worker_cursor.assign(uz(pool.size()), std::vector<std::int32_t>(uz(grid.max_cells)));
+  grid.chunk_pairs.reserve(G / 64 + 1);
   grid.entries.reserve(std::max<std::size_t>(8 * G, 1024));
   grid.oversize.reserve(G);
   workers.resize(uz(pool.size()));

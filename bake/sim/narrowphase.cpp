@@ -68,12 +68,12 @@ void narrow_phase(const Model& m, const State& st, Scratch::Impl& w) {
       Contact c;
       c.a = pr.a;
       c.b = pr.b;
-      c.s = c0.s;
-      c.t = c0.t;
-      c.n = safe_normal(c0.delta, c0.distance, c1.delta);
-      c.d0 = c0.distance;
-      c.d1 = c1.distance;
-      c.vn_pre = c.n.dot(lerp(st.v, ia, c.s) - lerp(st.v, ib, c.t));
+      c.s = static_cast<float>(c0.s);
+      c.t = static_cast<float>(c0.t);
+      c.n = safe_normal(c0.delta, c0.distance, c1.delta).cast<float>();
+      c.d0 = static_cast<float>(c0.distance);
+      c.d1 = static_cast<float>(c1.distance);
+      c.vn_pre = c.normal().dot(lerp(st.v, ia, c.s) - lerp(st.v, ib, c.t));
       list.push_back(c);
     }
   }, 512);
@@ -103,20 +103,28 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w) {
       if (dx * dx + dy * dy + dz * dz >= reach * reach) continue;
       const Eigen::Index ia = m.seg_mass[uz(pr.a)];
       const Eigen::Index ib = m.seg_mass[uz(pr.b)];
-      const SegmentClosest c0 = closest_points(st.x.col(ia), st.x.col(ia + 1), st.x.col(ib), st.x.col(ib + 1));
-      if (c0.distance >= D + w.reach[uz(pr.a)] + w.reach[uz(pr.b)]) continue;
+      double cs = 0.0, ct = 0.0, delta[3];
+      const double d2 = closest_params(st.x, ia, ib, cs, ct, delta);
+      const double keep = D + w.reach[uz(pr.a)] + w.reach[uz(pr.b)];
+      if (d2 >= keep * keep) continue;
+      const double dist = std::sqrt(d2);
       Contact c;
       c.a = pr.a;
       c.b = pr.b;
-      c.s = c0.s;
-      c.t = c0.t;
-      // Axes that touch exactly: the normal of the two directions, else up.
-      const Eigen::Vector3d da = st.x.col(ia + 1) - st.x.col(ia);
-      const Eigen::Vector3d db = st.x.col(ib + 1) - st.x.col(ib);
-      const Eigen::Vector3d across = da.cross(db);
-      c.n = safe_normal(c0.delta, c0.distance, across);
-      c.d0 = c0.distance;
-      c.d1 = c0.distance;
+      c.s = static_cast<float>(cs);
+      c.t = static_cast<float>(ct);
+      Eigen::Vector3d n(delta[0], delta[1], delta[2]);
+      if (dist > 1e-12) {
+        n /= dist;
+      } else {
+        // Axes that touch exactly: the normal of the two directions, else up.
+        const Eigen::Vector3d da = st.x.col(ia + 1) - st.x.col(ia);
+        const Eigen::Vector3d db = st.x.col(ib + 1) - st.x.col(ib);
+        n = safe_normal(n, dist, da.cross(db));
+      }
+      c.n = n.cast<float>();
+      c.d0 = static_cast<float>(dist);
+      c.d1 = c.d0;
       list.push_back(c);
     }
   }, 512);

@@ -27,19 +27,22 @@ struct SegmentPair {
   friend bool operator==(const SegmentPair&, const SegmentPair&) = default;
 };
 
-/// A noodle-noodle contact of one substep: closest points at the substep's start.
+/// A noodle-noodle contact: closest points where it was found. Compact (48 bytes): the solve
+/// streams hundreds of thousands of these every substep. Floats carry the points and the normal
+/// to ~1e-7 of a segment and of a unit vector, far below any length the contact resolves.
 struct Contact {
   std::int32_t a = 0;     ///< segment a (masses seg_mass[a], +1)
   std::int32_t b = 0;     ///< segment b, a < b
-  double s = 0.0;         ///< barycentric parameter of the closest point on a
-  double t = 0.0;         ///< ... on b
-  Eigen::Vector3d n;      ///< unit normal from b to a at the substep's start
-  double d0 = 0.0;        ///< m, closest distance at the substep's start, d(t) of [3.4]
-  double d1 = 0.0;        ///< m, closest distance at the predicted positions, d(t+dt) of [3.4]
+  float s = 0.0f;         ///< barycentric parameter of the closest point on a
+  float t = 0.0f;         ///< ... on b
+  Eigen::Vector3f n = Eigen::Vector3f::Zero();  ///< unit normal from b to a where it was found
+  float d0 = 0.0f;        ///< m, closest distance at the substep's start, d(t) of [3.4]
+  float d1 = 0.0f;        ///< m, closest distance at the predicted positions, d(t+dt) of [3.4]
   double vn_pre = 0.0;    ///< m/s, n . (v_a - v_b) before the response
   bool active = false;    ///< the response acted on this contact
   std::uint8_t pinned = 0;///< bits a0, a1, b0, b1: masses the floor holds against this contact
   std::uint8_t group = 0; ///< solve group (group_contacts)
+  Eigen::Vector3d normal() const { return n.cast<double>(); }
 };
 
 /// Solve groups of the impulse model's noodle contacts: kContactSlabs slabs of the pan along x
@@ -76,6 +79,11 @@ struct GridScratch {
   std::vector<std::vector<std::int32_t>> worker_cursor;  ///< [threads][cells] counts, then cursors
   std::vector<CellEntry> entries;                  ///< [E] grouped by cell, ascending segments
   std::vector<std::int32_t> oversize;              ///< segments too large or non-finite for cells
+  struct ChunkPairs {
+    int worker = 0;
+    std::int64_t begin = 0, end = 0;  ///< the chunk's pairs in that worker's list
+  };
+  std::vector<ChunkPairs> chunk_pairs;             ///< [chunks of 64 segments]
   std::array<double, 3> origin{};                  ///< m, lower corner of cell (0, 0, 0)
   std::array<std::int32_t, 3> dims{};              ///< cells per axis
   double inv_cell = 0.0;                           ///< 1/m
@@ -89,6 +97,9 @@ struct WorkerBuffers {
   std::vector<ToolContact> tool_contacts;
   std::int64_t count = 0;  ///< integer reductions (order-independent)
   bool flag = true;        ///< boolean reductions
+  double lo = 0.0, hi = 0.0;                        ///< min / max reductions
+  std::array<std::int64_t, 256> hist{};             ///< histogram reductions (group_contacts)
+  std::array<std::int64_t, kContactGroups> group_count{};  ///< contacts per solve group, then offsets
 };
 
 struct Scratch::Impl {
