@@ -90,17 +90,23 @@ Eigen::Vector3d tool_point(const Model& m, const State& st, const ToolContact& c
 // Below this many contacts the groups run on the calling thread (the result is the same).
 constexpr std::size_t kMinParallelContacts = 2048;
 
-// Calls f(worker, contact) for every noodle contact, group by group (group_contacts): the
+// Calls f(worker, group, k) for every noodle contact k, group by group (group_contacts): the
 // slabs' interiors in parallel, then the even and the odd slab boundaries, then the rest. The
-// groups of one phase share no mass, so the order among them never changes a bit.
+// groups of one phase share no mass, so the order among them never changes a bit. With
+// `active_only`, only the contacts the first position pass recorded as active this substep.
 template <class F>
-void for_each_contact(Scratch::Impl& w, F&& f) {
+void for_each_contact(Scratch::Impl& w, bool active_only, F&& f) {
   const bool parallel = w.contacts.size() >= kMinParallelContacts;
   auto phase = [&](int first, int count, int stride) {
     w.pool.run(count, [&](int worker, std::int64_t b, std::int64_t e) {
       for (auto j = b; j < e; ++j) {
-        const auto g = uz(first + j * stride);
-        for (auto k = w.contact_group[g]; k < w.contact_group[g + 1]; ++k) f(worker, w.contacts[uz(k)]);
+        const int g = first + static_cast<int>(j) * stride;
+        const std::int64_t begin = w.contact_group[uz(g)];
+        if (active_only) {
+          for (std::int64_t i = 0; i < w.active_count[uz(g)]; ++i) f(worker, g, w.active[uz(begin + i)]);
+        } else {
+          for (auto k = begin; k < w.contact_group[uz(g) + 1]; ++k) f(worker, g, k);
+        }
       }
     }, parallel ? 1 : std::int64_t{1} << 40);
   };
@@ -181,6 +187,7 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
   }
   w.contact_group[kContactGroups] = total;
   w.contacts.resize(uz(total));
+  w.active.resize(uz(total));
   w.pool.run(T, [&](int, std::int64_t b, std::int64_t e) {
     for (auto k = b; k < e; ++k) {
       auto& wb = w.workers[uz(k)];
@@ -209,13 +216,16 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
     }
   }
   for (auto& wb : w.workers) wb.count = 0;
-  for_each_contact(w, [&](int worker, Contact& c) {
+  w.active_count.fill(0);
+  for_each_contact(w, false, [&](int worker, int g, std::int64_t k) {
+    Contact& c = w.contacts[uz(k)];
     const Eigen::Index ia = m.seg_mass[uz(c.a)];
     const Eigen::Index ib = m.seg_mass[uz(c.b)];
     const Eigen::Vector3d n = c.normal();
     const double C = n.dot(lerp(st.x, ia, c.s) - lerp(st.x, ib, c.t)) - D;
     c.active = C < 0.0;
     if (!c.active) return;
+    w.active[uz(w.contact_group[uz(g)] + w.active_count[uz(g)]++)] = k;
     // The approach speed before any response of this substep (velocities change only later).
     c.vn_pre = n.dot(lerp(st.v, ia, c.s) - lerp(st.v, ib, c.t));
     c.pinned = pins(m, st, w, ia, ib, n);
@@ -231,8 +241,8 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
   // A second pass over the contacts the first one acted on: in a pile one pass leaves a noodle
   // squeezed between two others pushed back in by the second correction (stacks converge slowly
   // under Gauss-Seidel); the active contacts are the few that need it.
-  for_each_contact(w, [&](int, Contact& c) {
-    if (!c.active) return;
+  for_each_contact(w, true, [&](int, int, std::int64_t k) {
+    const Contact& c = w.contacts[uz(k)];
     const Eigen::Index ia = m.seg_mass[uz(c.a)];
     const Eigen::Index ib = m.seg_mass[uz(c.b)];
     const Eigen::Vector3d n = c.normal();
@@ -276,9 +286,9 @@ void impulse_velocities(const Model& m, State& st, Scratch::Impl& w) {
     apply2(st.v, ia, s, wt.a0, wt.a1, dir, dvt / W);
     if (!v_tool) apply2(st.v, ib, t, wt.b0, wt.b1, dir, -dvt / W);
   };
-  for_each_contact(w, [&](int, const Contact& c) {
-    if (c.active)
-      resolve(m.seg_mass[uz(c.a)], c.s, m.seg_mass[uz(c.b)], c.t, contact_weights(wi, c.pinned), c.normal(), c.vn_pre,
+  for_each_contact(w, true, [&](int, int, std::int64_t k) {
+    const Contact& c = w.contacts[uz(k)];
+    resolve(m.seg_mass[uz(c.a)], c.s, m.seg_mass[uz(c.b)], c.t, contact_weights(wi, c.pinned), c.normal(), c.vn_pre,
               nullptr);
   });
   const Weights tool_side{wi, wi, 0.0, 0.0};

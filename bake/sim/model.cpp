@@ -127,6 +127,7 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   held.reserve(4096);
   reach.assign(G, 0.0);
   contacts.reserve(8 * G + 256);
+  active.reserve(8 * G + 256);
   aabb.resize(G);
   grow.resize(G);
   sphere.resize(G);

@@ -132,6 +132,9 @@ struct Scratch::Impl {
   std::vector<Contact> contacts;       ///< the noodle contacts being solved, by group, each
                                        ///< group in pair order
   std::array<std::int64_t, kContactGroups + 1> contact_group{};  ///< first contact of each group
+  std::vector<std::int64_t> active;    ///< per group, from its first contact: the contacts the
+                                       ///< first position pass of this substep acted on
+  std::array<std::int64_t, kContactGroups> active_count{};  ///< how many, per group
   std::vector<SegmentPair> stat_pairs; ///< the interpenetration statistic's pairs
   std::vector<SegmentPair> oversize_pairs;
   std::int32_t last_contacts = 0;      ///< most contacts resolved in one substep of this step

@@ -89,8 +89,8 @@ TEST_CASE("step does not grow any buffer after warm-up", "[step][allocation]") {
   for (int k = 0; k < warm; ++k) step(*m, st, scratch, stats);
   auto capacities = [&] {
     std::vector<std::size_t> c = {w.pairs.capacity(), w.stat_pairs.capacity(), w.oversize_pairs.capacity(),
-                                  w.grid.cell_seg.capacity(), w.grid.cell_begin.capacity(),
-                                  w.grid.oversize.capacity(), w.aabb.capacity(), w.contacts.capacity()};
+                                  w.grid.entries.capacity(), w.grid.cell_begin.capacity(),
+                                  w.grid.oversize.capacity(), w.aabb.capacity(), w.contacts.capacity(), w.active.capacity()};
     for (auto& wb : w.workers) {
       c.push_back(wb.pairs.capacity());
       c.push_back(wb.contacts.capacity());
