@@ -163,6 +163,9 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
     if (hi == lo + 1) return kContactSlabs + lo;    // boundary between lo and lo + 1
     return 2 * kContactSlabs - 1;                   // wider (rare)
   };
+  std::size_t found = 0;
+  for (const auto& wb : w.workers) found += wb.contacts.size();
+  const std::int64_t min_per_worker = found >= kMinParallelContacts ? 1 : std::int64_t{1} << 40;
   // Counting sort by group, each worker over its own list (worker lists hold ascending pair
   // ranges), then the offsets interleave the workers in order: within a group the contacts
   // stay in pair order whatever the thread count.
@@ -175,7 +178,7 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
         ++wb.group_count[c.group];
       }
     }
-  }, 1);
+  }, min_per_worker);
   std::int64_t total = 0;
   for (int g = 0; g < kContactGroups; ++g) {
     w.contact_group[uz(g)] = total;
@@ -193,28 +196,35 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
       auto& wb = w.workers[uz(k)];
       for (const Contact& c : wb.contacts) w.contacts[uz(wb.group_count[c.group]++)] = c;
     }
-  }, 1);
+  }, min_per_worker);
 }
 
 void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
   const double D = m.contact_distance_m;
   const double wi = m.inv_mass;
   std::int32_t active = 0;
-  for (auto& wb : w.workers) {
-    for (ToolContact& c : wb.tool_contacts) {
-      const Eigen::Index i = m.seg_mass[uz(c.seg)];
-      const double reach = m.spec.tools[uz(c.tool)].radius_m + 0.5 * D;
-      const double C = c.n.dot(lerp(st.x, i, c.s) - tool_point(m, st, c)) - reach;
-      c.active = C < 0.0;
-      if (!c.active) continue;
-      apply(st.x, i, c.s, wi, c.n, -C / weight(wi, c.s));
-      for (Eigen::Index k = i; k <= i + 1; ++k) {
-        if (w.held_n.col(k).isZero()) w.held.push_back(static_cast<std::int32_t>(k));
-        w.held_n.col(k) = c.n;
+  // Tool contacts: `first` marks the contacts and the masses the tools hold; later passes only
+  // push the masses out again.
+  auto tools_pass = [&](bool first) {
+    for (auto& wb : w.workers) {
+      for (ToolContact& c : wb.tool_contacts) {
+        if (!first && !c.active) continue;
+        const Eigen::Index i = m.seg_mass[uz(c.seg)];
+        const double reach = m.spec.tools[uz(c.tool)].radius_m + 0.5 * D;
+        const double C = c.n.dot(lerp(st.x, i, c.s) - tool_point(m, st, c)) - reach;
+        if (first) c.active = C < 0.0;
+        if (C >= 0.0) continue;
+        apply(st.x, i, c.s, wi, c.n, -C / weight(wi, c.s));
+        if (!first) continue;
+        for (Eigen::Index k = i; k <= i + 1; ++k) {
+          if (w.held_n.col(k).isZero()) w.held.push_back(static_cast<std::int32_t>(k));
+          w.held_n.col(k) = c.n;
+        }
+        ++active;
       }
-      ++active;
     }
-  }
+  };
+  tools_pass(true);
   for (auto& wb : w.workers) wb.count = 0;
   w.active_count.fill(0);
   for_each_contact(w, false, [&](int worker, int g, std::int64_t k) {
@@ -239,8 +249,9 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
   });
   for (const auto& wb : w.workers) active += static_cast<std::int32_t>(wb.count);
   // A second pass over the contacts the first one acted on: in a pile one pass leaves a noodle
-  // squeezed between two others pushed back in by the second correction (stacks converge slowly
-  // under Gauss-Seidel); the active contacts are the few that need it.
+  // squeezed between two others (or a tool) pushed back in by the second correction (stacks
+  // converge slowly under Gauss-Seidel); the active contacts are the few that need it.
+  tools_pass(false);
   for_each_contact(w, true, [&](int, int, std::int64_t k) {
     const Contact& c = w.contacts[uz(k)];
     const Eigen::Index ia = m.seg_mass[uz(c.a)];

@@ -111,7 +111,7 @@ void integrate_xpbd(const Model& m, State& st, Scratch::Impl& w) {
       const int s0 = static_cast<int>(k) * kBatch;
       batch_substep(m, st, w, s0, std::min(kBatch, m.strands - s0));
     }
-  }, 4);
+  }, 8);
 }
 
 }  // namespace np::sim

@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "bake/sim/segment_distance.hpp"
 #include "bake/sim/step_phases.hpp"
 #include "tests/bake/sim/scenes.hpp"
 
@@ -125,7 +126,7 @@ TEST_CASE("a stirred pile never interpenetrates", "[step][contact]") {
   CHECK(stats.max_strain < 0.1f);
 }
 
-TEST_CASE("the interpenetration statistic over a step's candidates equals the exact count", "[step][stats]") {
+TEST_CASE("the interpenetration statistic equals a brute-force count", "[step][stats]") {
   // A crushed pile: every noodle squashed towards the centre, so many pairs overlap.
   const ModelSpec spec = test::small_scene(40, 8);
   auto m = compile_model(spec);
@@ -137,11 +138,26 @@ TEST_CASE("the interpenetration statistic over a step's candidates equals the ex
   }
   Scratch scratch(*m, 1);
   auto& w = scratch.impl();
-  compute_aabbs(*m, st.x, &st.v, m->dt_s, 0.6 * m->contact_distance_m, w);
-  find_pairs(*m, w, w.pairs);
-  midphase(*m, w, w.pairs, st.x);
-  const std::int32_t from_candidates = count_interpenetrations(*m, st, w, w.pairs);
-  const std::int32_t exact = count_interpenetrations_exact(*m, st, w);
-  CHECK(exact > 20);
-  CHECK(from_candidates == exact);
+  std::int32_t brute = 0;
+  for (std::int32_t a = 0; a < m->segments; ++a)
+    for (std::int32_t b = a + 1; b < m->segments; ++b) {
+      if (segments_adjacent(*m, a, b)) continue;
+      const Eigen::Index i = m->seg_mass[uz(a)], j = m->seg_mass[uz(b)];
+      brute += closest_points(st.x.col(i), st.x.col(i + 1), st.x.col(j), st.x.col(j + 1)).distance <
+               0.5 * m->contact_distance_m;
+    }
+  CHECK(brute > 20);
+  CHECK(count_interpenetrations_exact(*m, st, w) == brute);
+}
+
+TEST_CASE("step counts interpenetrations only when asked", "[step][stats]") {
+  auto m = compile_model(test::stirred_scene(10, 6));
+  State st = initial_state(*m);
+  Scratch scratch(*m, 1);
+  Stats stats;
+  step(*m, st, scratch, stats, StatsDetail::kCheap);
+  CHECK(stats.interpenetrations == -1);
+  CHECK(stats.finite);
+  step(*m, st, scratch, stats);
+  CHECK(stats.interpenetrations == count_interpenetrations_exact(*m, st, scratch.impl()));
 }
