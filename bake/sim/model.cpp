@@ -118,6 +118,8 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   x_pred.resize(3, P);
   force.resize(3, P);
   tool_prev.resize(3, model.tools);
+  tool_sweep.resize(uz(model.tools));
+  tool_segments.reserve(G);
   lambda_stretch.assign(G, 0.0);
   lambda_bend.assign(G, 0.0);
   link_dir.assign(6 * G, 0.0);
@@ -142,6 +144,7 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   const std::size_t per_worker = std::max<std::size_t>(16 * G / uz(pool.size()), 256);
   for (auto& wb : workers) {
     wb.pairs.reserve(per_worker);
+    wb.segments.reserve(G / uz(pool.size()) + 1);
     wb.contacts.reserve(per_worker);
     wb.tool_contacts.reserve(std::max<std::size_t>(G * uz(model.tools) / uz(pool.size()), 64));
   }

@@ -131,15 +131,50 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w) {
   group_contacts(m, st, w);
 }
 
+void tool_candidates(const Model& m, const State& st, Scratch::Impl& w) {
+  // Segments that can reach a tool this step: within the tool's sweep box grown by its radius,
+  // D/2, and twice what the segment can travel in the step at its speed (plus g dt^2 and D).
+  w.tool_segments.clear();
+  if (m.tools == 0) return;
+  tool_sweeps(m, st, w);
+  const double D = m.contact_distance_m;
+  const double dt = m.dt_s;
+  const double base = 2.0 * m.gravity.norm() * dt * dt + D;
+  for (auto& wb : w.workers) wb.segments.clear();
+  w.pool.run(m.segments, [&](int worker, std::int64_t b, std::int64_t e) {
+    auto& list = w.workers[uz(worker)].segments;
+    for (auto g = b; g < e; ++g) {
+      const Eigen::Index i = m.seg_mass[uz(g)];
+      const double speed = std::sqrt(std::max(st.v.col(i).squaredNorm(), st.v.col(i + 1).squaredNorm()));
+      const double margin = 2.0 * speed * dt + base;
+      const double xlo = std::min(st.x(0, i), st.x(0, i + 1)), xhi = std::max(st.x(0, i), st.x(0, i + 1));
+      const double ylo = std::min(st.x(1, i), st.x(1, i + 1)), yhi = std::max(st.x(1, i), st.x(1, i + 1));
+      const double zlo = std::min(st.x(2, i), st.x(2, i + 1));
+      for (int k = 0; k < m.tools; ++k) {
+        const ToolSpec& ts = m.spec.tools[uz(k)];
+        const double grow = ts.radius_m + 0.5 * D + margin;
+        const auto& sw = w.tool_sweep[uz(k)];
+        if (xlo <= sw[2] + grow && xhi >= sw[0] - grow && ylo <= sw[3] + grow && yhi >= sw[1] - grow &&
+            zlo <= ts.height_m + grow) {
+          list.push_back(static_cast<std::int32_t>(g));
+          break;
+        }
+      }
+    }
+  }, 512);
+  for (const auto& wb : w.workers) w.tool_segments.insert(w.tool_segments.end(), wb.segments.begin(), wb.segments.end());
+}
+
 void tool_narrow_phase(const Model& m, const State& st, Scratch::Impl& w) {
-  // Tools: vertical axis segments (foot at z = 0) against every segment, by a box test.
+  // Tools: vertical axis segments (foot at z = 0) against the step's candidate segments.
   const double D = m.contact_distance_m;
   const bool thesis = m.spec.contact.model == ContactModel::kThesis;
   for (auto& wb : w.workers) wb.tool_contacts.clear();
   if (m.tools == 0) return;
-  w.pool.run(m.segments, [&](int worker, std::int64_t b, std::int64_t e) {
+  w.pool.run(static_cast<std::int64_t>(w.tool_segments.size()), [&](int worker, std::int64_t b, std::int64_t e) {
     auto& list = w.workers[uz(worker)].tool_contacts;
-    for (auto g = b; g < e; ++g) {
+    for (auto q = b; q < e; ++q) {
+      const std::int32_t g = w.tool_segments[uz(q)];
       const Eigen::Index i = m.seg_mass[uz(g)];
       for (int k = 0; k < m.tools; ++k) {
         const ToolSpec& ts = m.spec.tools[uz(k)];

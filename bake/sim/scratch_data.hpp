@@ -93,6 +93,7 @@ struct GridScratch {
 /// Per-worker outputs, merged in worker order.
 struct WorkerBuffers {
   std::vector<SegmentPair> pairs;
+  std::vector<std::int32_t> segments;
   std::vector<Contact> contacts;
   std::vector<ToolContact> tool_contacts;
   std::int64_t count = 0;  ///< integer reductions (order-independent)
@@ -110,6 +111,9 @@ struct Scratch::Impl {
   Eigen::Matrix3Xd x_pred;   ///< [3 x P] m, after integration, before contact and pan
   Eigen::Matrix3Xd force;    ///< [3 x P] N, force integrators
   Eigen::Matrix3Xd tool_prev;///< [3 x T] m, tool feet at the substep's start
+  std::vector<std::array<double, 4>> tool_sweep;  ///< [T] m, xy box (lo x, lo y, hi x, hi y) of
+                                                  ///< each tool's feet over the coming step
+  std::vector<std::int32_t> tool_segments;        ///< segments that can reach a tool this step
   std::vector<double> lambda_stretch;  ///< [G] XPBD multipliers (iterations > 1)
   std::vector<double> lambda_bend;     ///< [G]
   std::vector<double> link_dir;        ///< [6 G] XPBD: per noodle, its stretch links' unit

@@ -53,6 +53,8 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
   const bool thesis = m.spec.contact.model == ContactModel::kThesis;
   PhaseClock clock(w);
   w.last_contacts = 0;  // the most contacts any substep resolved
+  tool_candidates(m, st, w);  // segments a tool can reach this step
+  clock.mark(kTools);
 
   if (thesis) {
     // The thesis's tests [3.4]/[3.5] compare distances at each substep's start and end, so its

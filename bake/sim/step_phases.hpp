@@ -31,6 +31,8 @@ void integrate_xpbd(const Model& model, State& state, Scratch::Impl& w);
 // ---- tools (tools.cpp), SPEC A5 ----
 /// Tool foot positions at t = 0, and the random walk's initial heading.
 void initial_tools(const Model& model, State& state);
+/// The xy box each tool's foot stays in over the coming step (w.tool_sweep).
+void tool_sweeps(const Model& model, const State& state, Scratch::Impl& w);
 /// Moves every tool to its path position at time `t_end_s` (the substep's end); the random walk
 /// advances by one substep from the RNG in State. Sets w.tool_prev.
 void advance_tools(const Model& model, State& state, Scratch::Impl& w, double t_end_s);
@@ -64,8 +66,12 @@ void narrow_phase(const Model& model, const State& state, Scratch::Impl& w);
 /// keeps in w.contacts (pair order) those within D + reach_a + reach_b, with their barycentric
 /// points and normal, which every substep of the step then solves.
 void contact_candidates(const Model& model, const State& state, Scratch::Impl& w);
-/// Segments near a tool, every substep (tools move along scripted paths, not by contact):
-/// closest points at the substep's start and at the predicted positions, in segment order.
+/// The step's tool sweeps (w.tool_sweep) and the segments that can reach a tool in it
+/// (w.tool_segments, ascending): call at the step's start.
+void tool_candidates(const Model& model, const State& state, Scratch::Impl& w);
+/// Segments near a tool, every substep (tools move along scripted paths, not by contact): the
+/// step's tool candidates' closest points at the substep's start and at the predicted
+/// positions, in segment order.
 void tool_narrow_phase(const Model& model, const State& state, Scratch::Impl& w);
 
 // ---- response (contact_impulse.cpp, contact_thesis.cpp), SPEC A4 ----

@@ -90,4 +90,28 @@ void advance_tools(const Model& m, State& st, Scratch::Impl& w, double t_end_s) 
   }
 }
 
+void tool_sweeps(const Model& m, const State& st, Scratch::Impl& w) {
+  // Where each tool's axis can be at the substep boundaries of the coming step, as an xy box: a
+  // random walk moves speed * h per substep (its clamps are projections, which never move a
+  // point farther), a scripted path is evaluated at the substep ends.
+  for (int k = 0; k < m.tools; ++k) {
+    const ToolSpec& t = m.spec.tools[uz(k)];
+    const Eigen::Vector2d p0 = st.tool.col(k).head<2>();
+    Eigen::Vector2d lo = p0, hi = p0;
+    if (t.path == PathKind::kRandomWalk) {
+      const double r = t.speed_m_s * m.dt_s;
+      lo.array() -= r;
+      hi.array() += r;
+    } else {
+      for (int j = 0; j < m.substeps; ++j) {
+        const double t_end = (static_cast<double>(st.step) * m.substeps + j + 1) * m.h_s;
+        const Eigen::Vector2d p = inside_pan(m, t, scripted_position(t, t_end));
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+    }
+    w.tool_sweep[uz(k)] = {lo.x(), lo.y(), hi.x(), hi.y()};
+  }
+}
+
 }  // namespace np::sim
