@@ -57,11 +57,14 @@ inline bool held_against(const Model& m, const State& st, const Scratch::Impl& w
   constexpr double kCos = 0.5;
   const double slack = 0.05 * m.contact_distance_m;
   if (d.z() < -kCos && st.x(2, i) <= m.noodle_radius_m + slack) return true;
-  const double rho = std::sqrt(st.x(0, i) * st.x(0, i) + st.x(1, i) * st.x(1, i));
-  if (rho >= m.spec.pan.radius_m - m.noodle_radius_m - slack && rho > 0.0 &&
-      d.x() * st.x(0, i) + d.y() * st.x(1, i) > kCos * rho)
-    return true;
-  return d.dot(w.held_n.col(i)) < -kCos;
+  // Against the wall: rho >= R - r - slack and d . (x, y) > kCos rho, compared squared.
+  const double rho2 = st.x(0, i) * st.x(0, i) + st.x(1, i) * st.x(1, i);
+  const double wall = std::max(m.spec.pan.radius_m - m.noodle_radius_m - slack, 0.0);
+  if (rho2 >= wall * wall && rho2 > 0.0) {
+    const double out = d.x() * st.x(0, i) + d.y() * st.x(1, i);
+    if (out > 0.0 && out * out > kCos * kCos * rho2) return true;
+  }
+  return w.held_flag[uz(i)] != 0 && d.dot(w.held_n.col(i)) < -kCos;
 }
 
 // A side (segment) is pinned when either of its masses is held; never both sides. Pinning
@@ -217,7 +220,8 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
         apply(st.x, i, c.s, wi, c.n, -C / weight(wi, c.s));
         if (!first) continue;
         for (Eigen::Index k = i; k <= i + 1; ++k) {
-          if (w.held_n.col(k).isZero()) w.held.push_back(static_cast<std::int32_t>(k));
+          if (w.held_flag[uz(k)] == 0) w.held.push_back(static_cast<std::int32_t>(k));
+          w.held_flag[uz(k)] = 1;
           w.held_n.col(k) = c.n;
         }
         ++active;
@@ -265,7 +269,7 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
     apply2(st.x, ia, c.s, wt.a0, wt.a1, n, -C / W);
     apply2(st.x, ib, c.t, wt.b0, wt.b1, n, C / W);
   });
-  for (std::int32_t k : w.held) w.held_n.col(k).setZero();
+  for (std::int32_t k : w.held) w.held_n.col(k).setZero(), w.held_flag[uz(k)] = 0;
   w.held.clear();
   w.last_contacts = std::max(w.last_contacts, active);
 }

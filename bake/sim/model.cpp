@@ -126,7 +126,8 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   pan_flags.assign(uz(P), 0);
   touched.assign(uz(P), 0);
   held_n = Eigen::Matrix3Xd::Zero(3, P);
-  held.reserve(4096);
+  held_flag.assign(uz(P), 0);
+  held.reserve(uz(P));
   reach.assign(G, 0.0);
   contacts.reserve(8 * G + 256);
   active.reserve(8 * G + 256);

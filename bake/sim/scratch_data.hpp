@@ -122,6 +122,7 @@ struct Scratch::Impl {
   std::vector<std::uint8_t> touched;   ///< [P] thesis response re-derived this mass
   Eigen::Matrix3Xd held_n;             ///< [3 x P] unit normal of a tool holding the mass this
                                        ///< substep (from the tool towards it), else zero
+  std::vector<std::uint8_t> held_flag; ///< [P] 1 where held_n is set (read before held_n)
   std::vector<std::int32_t> held;      ///< masses with a non-zero held_n, to clear them
 
   std::vector<Aabb> aabb;              ///< [G]
