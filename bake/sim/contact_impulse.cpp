@@ -203,6 +203,7 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
 }
 
 void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
+  constexpr int passes = 2;  // more were measured to leave more overlap in a landing pile, not less
   const double D = m.contact_distance_m;
   const double wi = m.inv_mass;
   std::int32_t active = 0;
@@ -255,20 +256,22 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
   // A second pass over the contacts the first one acted on: in a pile one pass leaves a noodle
   // squeezed between two others (or a tool) pushed back in by the second correction (stacks
   // converge slowly under Gauss-Seidel); the active contacts are the few that need it.
-  tools_pass(false);
-  for_each_contact(w, true, [&](int, int, std::int64_t k) {
-    const Contact& c = w.contacts[uz(k)];
-    const Eigen::Index ia = m.seg_mass[uz(c.a)];
-    const Eigen::Index ib = m.seg_mass[uz(c.b)];
-    const Eigen::Vector3d n = c.normal();
-    const double C = n.dot(lerp(st.x, ia, c.s) - lerp(st.x, ib, c.t)) - D;
-    if (C >= 0.0) return;
-    const Weights wt = contact_weights(wi, c.pinned);
-    const double W = wt.sum(c.s, c.t);
-    if (W <= 0.0) return;
-    apply2(st.x, ia, c.s, wt.a0, wt.a1, n, -C / W);
-    apply2(st.x, ib, c.t, wt.b0, wt.b1, n, C / W);
-  });
+  for (int pass = 1; pass < passes; ++pass) {
+    tools_pass(false);
+    for_each_contact(w, true, [&](int, int, std::int64_t k) {
+      const Contact& c = w.contacts[uz(k)];
+      const Eigen::Index ia = m.seg_mass[uz(c.a)];
+      const Eigen::Index ib = m.seg_mass[uz(c.b)];
+      const Eigen::Vector3d n = c.normal();
+      const double C = n.dot(lerp(st.x, ia, c.s) - lerp(st.x, ib, c.t)) - D;
+      if (C >= 0.0) return;
+      const Weights wt = contact_weights(wi, c.pinned);
+      const double W = wt.sum(c.s, c.t);
+      if (W <= 0.0) return;
+      apply2(st.x, ia, c.s, wt.a0, wt.a1, n, -C / W);
+      apply2(st.x, ib, c.t, wt.b0, wt.b1, n, C / W);
+    });
+  }
   for (std::int32_t k : w.held) w.held_n.col(k).setZero(), w.held_flag[uz(k)] = 0;
   w.held.clear();
   w.last_contacts = std::max(w.last_contacts, active);

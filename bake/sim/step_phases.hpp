@@ -79,7 +79,8 @@ void tool_narrow_phase(const Model& model, const State& state, Scratch::Impl& w)
 /// the pan along x, then slab boundaries; each group in pair order), w.contact_group.
 void group_contacts(const Model& model, const State& state, Scratch::Impl& w);
 /// Impulse model, position part: pushes every contact to distance D along its normal with
-/// barycentric weights, in sorted pair order (Gauss-Seidel), tools last.
+/// barycentric weights (Gauss-Seidel): tool contacts, the noodle contacts group by group (each
+/// group in pair order), then a second pass over the tool and noodle contacts the first acted on.
 void impulse_positions(const Model& model, State& state, Scratch::Impl& w);
 /// Impulse model, velocity part: restitution e along the normal and Coulomb friction.
 void impulse_velocities(const Model& model, State& state, Scratch::Impl& w);
