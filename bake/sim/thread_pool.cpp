@@ -1,6 +1,8 @@
 // Workers wait for a job by spinning briefly on the generation counter (a step's phases follow
 // each other within microseconds, so a sleeping worker would cost a futex wake per phase), then
-// block on it with std::atomic::wait. The caller spins on the pending count the same way.
+// yield the core for a while (so that more threads than cores, or a busy machine, still make
+// progress), then block on it with std::atomic::wait. The caller waits on the pending count the
+// same way.
 #include "bake/sim/thread_pool.hpp"
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -12,8 +14,21 @@
 
 namespace np::sim {
 namespace {
-// About 50-100 microseconds of spinning before a worker blocks.
-constexpr int kSpinIterations = 1 << 14;
+constexpr int kSpinIterations = 1 << 10;           // pause instructions: a few microseconds
+constexpr int kYieldIterations = kSpinIterations + (1 << 12);  // then yields, then block
+
+// One round of waiting: true once the caller should block instead.
+inline bool relax(int spin) {
+  if (spin < kSpinIterations) {
+    NP_CPU_RELAX();
+    return false;
+  }
+  if (spin < kYieldIterations) {
+    std::this_thread::yield();
+    return false;
+  }
+  return true;
+}
 }  // namespace
 
 ThreadPool::ThreadPool(int threads) : threads_(threads < 1 ? 1 : threads) {
@@ -37,9 +52,7 @@ void ThreadPool::dispatch(Job job, void* ctx, std::int64_t n) {
   generation_.notify_all();
   job(ctx, 0, 0, range_begin(n, 1));
   for (int spin = 0; pending_.load(std::memory_order_acquire) != 0; ++spin) {
-    if (spin < kSpinIterations) {
-      NP_CPU_RELAX();
-    } else {
+    if (relax(spin)) {
       const int left = pending_.load(std::memory_order_acquire);
       if (left != 0) pending_.wait(left, std::memory_order_acquire);
     }
@@ -51,11 +64,7 @@ void ThreadPool::worker_main(int worker) {
   for (;;) {
     std::uint64_t g = generation_.load(std::memory_order_acquire);
     for (int spin = 0; g == seen; ++spin) {
-      if (spin < kSpinIterations) {
-        NP_CPU_RELAX();
-      } else {
-        generation_.wait(seen, std::memory_order_acquire);
-      }
+      if (relax(spin)) generation_.wait(seen, std::memory_order_acquire);
       g = generation_.load(std::memory_order_acquire);
     }
     seen = g;
