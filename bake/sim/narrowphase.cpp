@@ -32,25 +32,14 @@ inline Eigen::Vector3d safe_normal(const Eigen::Vector3d& delta, double dist, co
 void narrow_phase(const Model& m, const State& st, Scratch::Impl& w) {
   const double D = m.contact_distance_m;
   const bool thesis = m.spec.contact.model == ContactModel::kThesis;
-  // Bounding spheres: a cheap reject before the closest points.
-  w.pool.run(m.segments, [&](int, std::int64_t b, std::int64_t e) {
-    for (auto g = b; g < e; ++g) {
-      const Eigen::Index i = m.seg_mass[uz(g)];
-      const Eigen::Vector3d mid = 0.5 * (w.x_prev.col(i) + w.x_prev.col(i + 1));
-      const double half = 0.5 * (w.x_prev.col(i + 1) - w.x_prev.col(i)).norm();
-      w.sphere[uz(g)] = {mid.x(), mid.y(), mid.z(), half + travel(w, st, i)};
-    }
-  }, 512);
+  // Bounding spheres at the substep's start, grown by how far the segment moves in it.
+  segment_spheres(m, w.x_prev, w, [&](std::int64_t, Eigen::Index i) { return travel(w, st, i); });
   for (auto& wb : w.workers) wb.contacts.clear();
   w.pool.run(static_cast<std::int64_t>(w.pairs.size()), [&](int worker, std::int64_t b, std::int64_t e) {
     auto& list = w.workers[uz(worker)].contacts;
     for (auto k = b; k < e; ++k) {
       const SegmentPair pr = w.pairs[uz(k)];
-      const auto& sa = w.sphere[uz(pr.a)];
-      const auto& sb = w.sphere[uz(pr.b)];
-      const double reach = sa[3] + sb[3] + 1.1 * D;
-      const double dx = sa[0] - sb[0], dy = sa[1] - sb[1], dz = sa[2] - sb[2];
-      if (dx * dx + dy * dy + dz * dz >= reach * reach) continue;
+      if (spheres_apart(w, pr, 1.1 * D)) continue;
       const Eigen::Index ia = m.seg_mass[uz(pr.a)];
       const Eigen::Index ib = m.seg_mass[uz(pr.b)];
       const SegmentClosest c0 = closest_points(w.x_prev.col(ia), w.x_prev.col(ia + 1), w.x_prev.col(ib),
@@ -83,24 +72,14 @@ void narrow_phase(const Model& m, const State& st, Scratch::Impl& w) {
 
 void contact_candidates(const Model& m, const State& st, Scratch::Impl& w) {
   const double D = m.contact_distance_m;
-  // Bounding spheres at the step's start: a cheap reject before the closest points.
-  w.pool.run(m.segments, [&](int, std::int64_t b, std::int64_t e) {
-    for (auto g = b; g < e; ++g) {
-      const Eigen::Index i = m.seg_mass[uz(g)];
-      const Eigen::Vector3d mid = 0.5 * (st.x.col(i) + st.x.col(i + 1));
-      w.sphere[uz(g)] = {mid.x(), mid.y(), mid.z(), 0.5 * (st.x.col(i + 1) - st.x.col(i)).norm() + w.reach[uz(g)]};
-    }
-  }, 512);
+  // Bounding spheres at the step's start, grown by the segments' reach.
+  segment_spheres(m, st.x, w, [&](std::int64_t g, Eigen::Index) { return w.reach[uz(g)]; });
   for (auto& wb : w.workers) wb.contacts.clear();
   w.pool.run(static_cast<std::int64_t>(w.pairs.size()), [&](int worker, std::int64_t b, std::int64_t e) {
     auto& list = w.workers[uz(worker)].contacts;
     for (auto k = b; k < e; ++k) {
       const SegmentPair pr = w.pairs[uz(k)];
-      const auto& sa = w.sphere[uz(pr.a)];
-      const auto& sb = w.sphere[uz(pr.b)];
-      const double reach = sa[3] + sb[3] + D;
-      const double dx = sa[0] - sb[0], dy = sa[1] - sb[1], dz = sa[2] - sb[2];
-      if (dx * dx + dy * dy + dz * dz >= reach * reach) continue;
+      if (spheres_apart(w, pr, D)) continue;
       const Eigen::Index ia = m.seg_mass[uz(pr.a)];
       const Eigen::Index ib = m.seg_mass[uz(pr.b)];
       double cs = 0.0, ct = 0.0, delta[3];

@@ -12,23 +12,13 @@ std::int32_t count_interpenetrations(const Model& m, const State& st, Scratch::I
                                      const std::vector<SegmentPair>& pairs) {
   const double half_d = 0.5 * m.contact_distance_m;
   // Bounding spheres of the final positions reject most pairs before the closest points.
-  w.pool.run(m.segments, [&](int, std::int64_t b, std::int64_t e) {
-    for (auto g = b; g < e; ++g) {
-      const Eigen::Index i = m.seg_mass[uz(g)];
-      const Eigen::Vector3d mid = 0.5 * (st.x.col(i) + st.x.col(i + 1));
-      w.sphere[uz(g)] = {mid.x(), mid.y(), mid.z(), 0.5 * (st.x.col(i + 1) - st.x.col(i)).norm()};
-    }
-  }, 512);
+  segment_spheres(m, st.x, w, [](std::int64_t, Eigen::Index) { return 0.0; });
   for (auto& wb : w.workers) wb.count = 0;
   w.pool.run(static_cast<std::int64_t>(pairs.size()), [&](int worker, std::int64_t b, std::int64_t e) {
     std::int64_t n = 0;
     for (auto k = b; k < e; ++k) {
       const SegmentPair p = pairs[uz(k)];
-      const auto& sa = w.sphere[uz(p.a)];
-      const auto& sb = w.sphere[uz(p.b)];
-      const double reach = sa[3] + sb[3] + half_d;
-      const double dx = sa[0] - sb[0], dy = sa[1] - sb[1], dz = sa[2] - sb[2];
-      if (dx * dx + dy * dy + dz * dz >= reach * reach) continue;
+      if (spheres_apart(w, p, half_d)) continue;
       const Eigen::Index ia = m.seg_mass[uz(p.a)];
       const Eigen::Index ib = m.seg_mass[uz(p.b)];
       const SegmentClosest c = closest_points(st.x.col(ia), st.x.col(ia + 1), st.x.col(ib), st.x.col(ib + 1));

@@ -57,6 +57,27 @@ void find_candidate_pairs(const Model& model, const State& state, Scratch::Impl&
 void find_pairs(const Model& model, Scratch::Impl& w, std::vector<SegmentPair>& out);
 
 // ---- narrow phase (narrowphase.cpp) ----
+/// w.sphere[g]: the midpoint of segment g at positions `x` and half its length plus
+/// `extra(g, i)` (i its first mass), m: a bound that rejects far pairs before closest points.
+template <class Extra>
+void segment_spheres(const Model& model, const Eigen::Matrix3Xd& x, Scratch::Impl& w, Extra&& extra) {
+  w.pool.run(model.segments, [&](int, std::int64_t b, std::int64_t e) {
+    for (auto g = b; g < e; ++g) {
+      const Eigen::Index i = model.seg_mass[uz(g)];
+      const Eigen::Vector3d mid = 0.5 * (x.col(i) + x.col(i + 1));
+      w.sphere[uz(g)] = {mid.x(), mid.y(), mid.z(), 0.5 * (x.col(i + 1) - x.col(i)).norm() + extra(g, i)};
+    }
+  }, 512);
+}
+/// True when the spheres of the pair's segments (w.sphere) are more than `gap` apart.
+inline bool spheres_apart(const Scratch::Impl& w, SegmentPair p, double gap) {
+  const auto& sa = w.sphere[uz(p.a)];
+  const auto& sb = w.sphere[uz(p.b)];
+  const double reach = sa[3] + sb[3] + gap;
+  const double dx = sa[0] - sb[0], dy = sa[1] - sb[1], dz = sa[2] - sb[2];
+  return dx * dx + dy * dy + dz * dz >= reach * reach;
+}
+
 /// Closest points of every candidate pair (w.pairs) and of every segment near a tool, at the
 /// substep's start (x_prev) and at the predicted positions (x); keeps those that can touch this
 /// substep in w.workers[*].contacts / tool_contacts, in sorted pair order.
