@@ -110,7 +110,6 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
         for (std::int32_t x = r[0]; x <= r[3]; ++x) f(row + x, x, y, z);
       }
   };
-  const int T = w.pool.size();
   w.pool.run(G, [&](int worker, std::int64_t b, std::int64_t e) {
     auto& count = gs.worker_cursor[uz(worker)];
     std::fill(count.begin(), count.begin() + cells, 0);
@@ -122,17 +121,20 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
   }, 512);
   // Which workers ran: below the pool's threshold worker 0 alone had everything.
   const int ran = w.pool.workers_for(G, 512);
-  std::int32_t total = 0;
+  std::int64_t total = 0;
   for (std::int64_t c = 0; c < cells; ++c) {
-    gs.cell_begin[uz(c)] = total;
+    gs.cell_begin[uz(c)] = static_cast<std::int32_t>(total);
     for (int k = 0; k < ran; ++k) {
       const std::int32_t n = gs.worker_cursor[uz(k)][uz(c)];
-      gs.worker_cursor[uz(k)][uz(c)] = total;
+      gs.worker_cursor[uz(k)][uz(c)] = static_cast<std::int32_t>(total);
       total += n;
     }
+    if (total > std::numeric_limits<std::int32_t>::max()) {
+      broadphase_brute(m, w, out);  // beyond 2^31 entries: slow, but the same pairs
+      return;
+    }
   }
-  gs.cell_begin[uz(cells)] = total;
-  (void)T;
+  gs.cell_begin[uz(cells)] = static_cast<std::int32_t>(total);
   gs.entries.resize(uz(total));
   w.pool.run(G, [&](int worker, std::int64_t b, std::int64_t e) {
     auto& cursor = gs.worker_cursor[uz(worker)];

@@ -135,7 +135,7 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   grow.resize(G);
   sphere.resize(G);
   grid.range.resize(G);
-  grid.max_cells = static_cast<std::int64_t>(std::max<std::size_t>(16 * G, 1 << 16));
+  grid.max_cells = static_cast<std::int64_t>(std::max<std::size_t>(4 * G, 1 << 16));
   grid.cell_begin.resize(uz(grid.max_cells) + 1);
   grid.worker_cursor.assign(uz(pool.size()), std::vector<std::int32_t>(uz(grid.max_cells)));
   grid.chunk_pairs.reserve(G / 64 + 1);
