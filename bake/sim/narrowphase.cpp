@@ -115,6 +115,10 @@ void tool_candidates(const Model& m, const State& st, Scratch::Impl& w) {
   // D/2, and twice what the segment can travel in the step at its speed (plus g dt^2 and D).
   w.tool_segments.clear();
   if (m.tools == 0) return;
+  if (w.full_tool_scan) {
+    for (std::int32_t g = 0; g < m.segments; ++g) w.tool_segments.push_back(g);
+    return;
+  }
   tool_sweeps(m, st, w);
   const double D = m.contact_distance_m;
   const double dt = m.dt_s;

@@ -114,6 +114,7 @@ struct Scratch::Impl {
   std::vector<std::array<double, 4>> tool_sweep;  ///< [T] m, xy box (lo x, lo y, hi x, hi y) of
                                                   ///< each tool's feet over the coming step
   std::vector<std::int32_t> tool_segments;        ///< segments that can reach a tool this step
+  bool full_tool_scan = false;                    ///< tests: every segment is a tool candidate
   std::vector<double> lambda_stretch;  ///< [G] XPBD multipliers (iterations > 1)
   std::vector<double> lambda_bend;     ///< [G]
   std::vector<double> link_dir;        ///< [6 G] XPBD: per noodle, its stretch links' unit

@@ -73,3 +73,32 @@ TEST_CASE("the random walk moves at its speed and stays within its radius", "[to
   CHECK(farthest > 0.02);
   CHECK(path == Approx(0.2 * 3.0).epsilon(0.1));  // clamping at the bound shortens it a little
 }
+
+TEST_CASE("tool contacts from the step's candidate segments equal a scan of every segment", "[tools][contact]") {
+  // Random walks and a fast circle (0.63 m/s) stirring a pile: any tool contact the prefilter
+  // missed would change the trajectory.
+  ModelSpec spec = test::stirred_scene(30, 10);
+  ToolSpec keys;
+  keys.path = PathKind::kKeyframes;
+  keys.keyframes = {{0.0, -0.08, 0.0}, {0.4, 0.08, 0.02}, {0.8, -0.05, -0.06}};
+  spec.tools.push_back(keys);
+  auto m = compile_model(spec);
+  State filtered = initial_state(*m);
+  State full = filtered;
+  Scratch a(*m, 1);
+  Scratch b(*m, 1);
+  b.impl().full_tool_scan = true;
+  Stats stats;
+  std::size_t fewest = static_cast<std::size_t>(m->segments);
+  int contacts = 0;
+  const int steps = static_cast<int>(1.2 / m->dt_s);
+  for (int k = 0; k < steps; ++k) {
+    step(*m, filtered, a, stats, StatsDetail::kCheap);
+    step(*m, full, b, stats, StatsDetail::kCheap);
+    fewest = std::min(fewest, a.impl().tool_segments.size());
+    for (const auto& wb : a.impl().workers) contacts += static_cast<int>(wb.tool_contacts.size());
+  }
+  CHECK(state_hash(filtered) == state_hash(full));
+  CHECK(contacts > 100);                                          // the tools did touch noodles
+  CHECK(fewest < static_cast<std::size_t>(m->segments) / 2);      // and the prefilter did filter
+}
