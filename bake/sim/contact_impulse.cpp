@@ -141,7 +141,8 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
   const double inv_bin = x_hi > x_lo ? kBins / (x_hi - x_lo) : 0.0;
   auto bin = [&](Eigen::Index i) {
     const double f = std::floor((st.x(0, i) - x_lo) * inv_bin);
-    return static_cast<int>(std::clamp(f, 0.0, double(kBins - 1)));
+    if (!(f >= 0.0)) return 0;  // also NaN (a blown-up state is still stepped to the frame's end)
+    return f >= kBins - 1 ? kBins - 1 : static_cast<int>(f);
   };
   for (auto& wb : w.workers) wb.hist.fill(0);
   w.pool.run(m.masses, [&](int worker, std::int64_t b, std::int64_t e) {

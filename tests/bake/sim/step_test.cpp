@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstring>
+#include <limits>
 
 #include "bake/sim/segment_distance.hpp"
 #include "bake/sim/step_phases.hpp"
@@ -160,4 +161,17 @@ TEST_CASE("step counts interpenetrations only when asked", "[step][stats]") {
   CHECK(stats.finite);
   step(*m, st, scratch, stats);
   CHECK(stats.interpenetrations == count_interpenetrations_exact(*m, st, scratch.impl()));
+}
+
+TEST_CASE("a blown-up state steps without a crash and reports itself non-finite", "[step][stats]") {
+  auto m = compile_model(test::stirred_scene(20, 8));
+  State st = initial_state(*m);
+  st.x.col(5).setConstant(std::numeric_limits<double>::quiet_NaN());
+  st.v.col(9).setConstant(std::numeric_limits<double>::infinity());
+  Scratch scratch(*m, 2);
+  scratch.impl().pool.set_force_parallel(true);
+  Stats stats;
+  for (int k = 0; k < 3; ++k) step(*m, st, scratch, stats);
+  CHECK_FALSE(stats.finite);
+  CHECK(stats.interpenetrations == 0);
 }
