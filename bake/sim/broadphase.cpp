@@ -64,7 +64,6 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
       const double reach = speed * dt + base;
       w.reach[uz(g)] = reach;
       const double grow = 0.5 * D + reach;
-      w.grow[uz(g)] = grow;
       Aabb& box = w.aabb[uz(g)];
       for (int k = 0; k < 3; ++k) {
         const double p = st.x(k, i);
