@@ -6,6 +6,19 @@
 #include "bake/sim/step_phases.hpp"
 
 namespace np::sim {
+namespace {
+
+// The box of segment g (masses i, i + 1 at x) grown by `grow` on every side.
+inline void set_box(Aabb& box, const Eigen::Matrix3Xd& x, Eigen::Index i, double grow) {
+  for (int k = 0; k < 3; ++k) {
+    const double p = x(k, i);
+    const double q = x(k, i + 1);
+    box.lo[uz(k)] = std::min(p, q) - grow;
+    box.hi[uz(k)] = std::max(p, q) + grow;
+  }
+}
+
+}  // namespace
 
 void compute_aabbs(const Model& m, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v,
                    double dt_s, double pad, Scratch::Impl& w) {
@@ -21,13 +34,7 @@ void compute_aabbs(const Model& m, const Eigen::Matrix3Xd& x, const Eigen::Matri
         grow += 2.0 * speed * dt_s + gravity_share;
       }
       w.grow[uz(g)] = grow;
-      Aabb& box = w.aabb[uz(g)];
-      for (int k = 0; k < 3; ++k) {
-        const double p = x(k, i);
-        const double q = x(k, i + 1);
-        box.lo[uz(k)] = std::min(p, q) - grow;
-        box.hi[uz(k)] = std::max(p, q) + grow;
-      }
+      set_box(w.aabb[uz(g)], x, i, grow);
     }
   }, 512);
 }
@@ -63,14 +70,7 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
       const double speed = std::sqrt(std::max(st.v.col(i).squaredNorm(), st.v.col(i + 1).squaredNorm()));
       const double reach = speed * dt + base;
       w.reach[uz(g)] = reach;
-      const double grow = 0.5 * D + reach;
-      Aabb& box = w.aabb[uz(g)];
-      for (int k = 0; k < 3; ++k) {
-        const double p = st.x(k, i);
-        const double q = st.x(k, i + 1);
-        box.lo[uz(k)] = std::min(p, q) - grow;
-        box.hi[uz(k)] = std::max(p, q) + grow;
-      }
+      set_box(w.aabb[uz(g)], st.x, i, 0.5 * D + reach);
     }
   }, 512);
   find_pairs(m, w, w.pairs);

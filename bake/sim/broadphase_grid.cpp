@@ -35,23 +35,20 @@ void layout(const Model& m, Scratch::Impl& w) {
   std::array<double, 3> lo{}, hi{};
   lo.fill(std::numeric_limits<double>::infinity());
   hi.fill(-std::numeric_limits<double>::infinity());
-  for (const Aabb& b : w.aabb) {
-    if (!finite_box(b)) continue;
-    for (int k = 0; k < 3; ++k) {
-      lo[uz(k)] = std::min(lo[uz(k)], b.lo[uz(k)]);
-      hi[uz(k)] = std::max(hi[uz(k)], b.hi[uz(k)]);
-    }
-  }
-  if (!(lo[0] <= hi[0])) lo.fill(0.0), hi.fill(0.0);  // no finite box
   // The cell edge follows the boxes: about the mean box edge (a box then spans 1-2 cells per
   // axis), never below the model's (a resting segment's box). Summed in a fixed order.
   double extent = 0.0;
   std::int64_t finite = 0;
   for (const Aabb& b : w.aabb) {
     if (!finite_box(b)) continue;
+    for (int k = 0; k < 3; ++k) {
+      lo[uz(k)] = std::min(lo[uz(k)], b.lo[uz(k)]);
+      hi[uz(k)] = std::max(hi[uz(k)], b.hi[uz(k)]);
+    }
     extent += std::max({b.hi[0] - b.lo[0], b.hi[1] - b.lo[1], b.hi[2] - b.lo[2]});
     ++finite;
   }
+  if (finite == 0) lo.fill(0.0), hi.fill(0.0);
   double cell = std::max(m.grid_cell_m, finite > 0 ? extent / double(finite) : 0.0);
   for (;;) {
     std::int64_t cells = 1;

@@ -55,6 +55,9 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
   w.last_contacts = 0;  // the most contacts any substep resolved
   tool_candidates(m, st, w);  // segments a tool can reach this step
   clock.mark(kTools);
+  // While anything moves more than D in a step (a falling pile), contacts or candidate pairs are
+  // found every substep (see each branch).
+  const bool every_substep = max_speed(st) * m.dt_s > m.contact_distance_m && m.substeps > 1;
 
   if (thesis) {
     // The thesis's tests [3.4]/[3.5] compare distances at each substep's start and end, so its
@@ -62,7 +65,6 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
     // D/2 plus D/10 of slack plus the sweep of the step. While anything moves fast (a falling
     // pile) the sweep of a whole step makes boxes huge, so the pairs are refreshed every
     // substep instead. Either way the candidates hold every pair the narrow phase can keep.
-    const bool every_substep = max_speed(st) * m.dt_s > m.contact_distance_m && m.substeps > 1;
     const double sweep_s = every_substep ? m.h_s : m.dt_s;
     for (int k = 0; k < m.substeps; ++k) {
       if (k == 0 || every_substep) {
@@ -92,7 +94,6 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
     // solves them with their points and normals fixed (Mueller et al. 2020 find contacts once
     // per step too). While anything moves faster than D per step (a falling pile landing) the
     // contacts are found every substep instead.
-    const bool every_substep = max_speed(st) * m.dt_s > m.contact_distance_m && m.substeps > 1;
     const double horizon_s = every_substep ? m.h_s : m.dt_s;
     for (int k = 0; k < m.substeps; ++k) {
       if (k == 0 || every_substep) {
