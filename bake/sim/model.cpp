@@ -129,8 +129,13 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   held_flag.assign(uz(P), 0);
   held.reserve(uz(P));
   reach.assign(G, 0.0);
-  contacts.reserve(8 * G + 256);
-  active.reserve(8 * G + 256);
+  // Reserved for piles as dense as the 1000 x 40 benchmark's at its densest (measured: 18
+  // candidate pairs, 9 contacts and 7.6 grid entries per segment), with room to spare. A denser
+  // pile grows them (geometrically, so a few times at most) and then stays allocation-free.
+  constexpr std::size_t kPairsPerSegment = 24;
+  constexpr std::size_t kContactsPerSegment = 12;
+  contacts.reserve(kContactsPerSegment * G + 256);
+  active.reserve(kContactsPerSegment * G + 256);
   aabb.resize(G);
   grow.resize(G);
   sphere.resize(G);
@@ -139,18 +144,20 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   grid.cell_begin.resize(uz(grid.max_cells) + 1);
   grid.worker_cursor.assign(uz(pool.size()), std::vector<std::int32_t>(uz(grid.max_cells)));
   grid.chunk_pairs.reserve(G / 64 + 1);
-  grid.entries.reserve(std::max<std::size_t>(8 * G, 1024));
+  grid.entries.reserve(std::max<std::size_t>(12 * G, 1024));
   grid.oversize.reserve(G);
   workers.resize(uz(pool.size()));
-  const std::size_t per_worker = std::max<std::size_t>(16 * G / uz(pool.size()), 256);
+  // Workers hold about an equal share; twice that covers an uneven split, and small scenes run
+  // on one worker (below the pool's thresholds), hence the floor.
+  const std::size_t T = uz(pool.size());
   for (auto& wb : workers) {
-    wb.pairs.reserve(per_worker);
-    wb.segments.reserve(G / uz(pool.size()) + 1);
-    wb.contacts.reserve(per_worker);
+    wb.pairs.reserve(std::max<std::size_t>(2 * kPairsPerSegment * G / T, 4096));
+    wb.segments.reserve(G / T + 1);
+    wb.contacts.reserve(std::max<std::size_t>(2 * kContactsPerSegment * G / T, 4096));
     wb.tool_contacts.reserve(std::max<std::size_t>(G * uz(model.tools) / uz(pool.size()), 64));
   }
-  pairs.reserve(16 * G + 256);
-  stat_pairs.reserve(16 * G + 256);
+  pairs.reserve(kPairsPerSegment * G + 256);
+  stat_pairs.reserve(kPairsPerSegment * G + 256);
   oversize_pairs.reserve(256);
 }
 

@@ -90,7 +90,8 @@ class Scratch {
 enum class StatsDetail { kAll, kCheap };
 
 /// Advances `state` by one step of `step_dt_s(model)` (with the model's substeps). Pure,
-/// deterministic, allocation-free after the first call, never throws.
+/// deterministic, never throws. Allocation-free: Scratch reserves its buffers for piles as dense
+/// as the 1000 x 40 benchmark's; only a denser pile grows one (geometrically, a few times).
 void step(const Model& model, State& state, Scratch& scratch, Stats& stats,
           StatsDetail detail = StatsDetail::kAll);
 

@@ -108,6 +108,41 @@ TEST_CASE("step does not grow any buffer after warm-up", "[step][allocation]") {
   CHECK(stats.finite);
 }
 
+TEST_CASE("in a dense, deep pile the buffers stop growing once it has landed", "[step][allocation]") {
+  // 100 noodles of 40 masses dropped within 15 % of the pan radius and stirred by three tools:
+  // denser than the 1000 x 40 benchmark (whose 18 pairs and 9 contacts per segment fit the
+  // reserves), so some buffers grow while it lands, and then never again.
+  ModelSpec spec = test::stirred_scene(100, 40);
+  spec.placement.radius_fraction = 0.15;
+  auto m = compile_model(spec);
+  State st = initial_state(*m);
+  Scratch scratch(*m, 2);
+  auto& w = scratch.impl();
+  auto capacities = [&] {
+    std::vector<std::size_t> c = {w.pairs.capacity(), w.stat_pairs.capacity(), w.grid.entries.capacity(),
+                                  w.contacts.capacity(), w.active.capacity()};
+    for (auto& wb : w.workers) c.push_back(wb.pairs.capacity()), c.push_back(wb.contacts.capacity());
+    return c;
+  };
+  const auto reserved = capacities();
+  Stats stats;
+  const int landing = static_cast<int>(0.8 / m->dt_s);
+  std::size_t most_contacts = 0;
+  for (int k = 0; k < landing; ++k) {
+    step(*m, st, scratch, stats);
+    most_contacts = std::max(most_contacts, w.contacts.size());
+  }
+  const auto landed = capacities();
+  for (int k = 0; k < landing; ++k) step(*m, st, scratch, stats);
+  const auto later = capacities();
+  CHECK(most_contacts > 10u * static_cast<std::size_t>(m->segments));  // it really was dense
+  for (std::size_t k = 0; k < reserved.size(); ++k) {
+    INFO("buffer " << k << ": reserved " << reserved[k] << ", landed " << landed[k] << ", later " << later[k]);
+    CHECK(later[k] == landed[k]);
+    CHECK(landed[k] <= 4 * reserved[k]);  // grown geometrically, twice at most
+  }
+}
+
 TEST_CASE("a stirred pile never interpenetrates", "[step][contact]") {
   const ModelSpec spec = test::stirred_scene(30, 12);
   auto m = compile_model(spec);
