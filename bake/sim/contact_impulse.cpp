@@ -3,7 +3,9 @@
 // (Mueller et al. 2020):
 //   positions:  C = n . (p_a - p_b) - D >= 0, solved Gauss-Seidel in sorted pair order, for the
 //               contacts found at the step's start (barycentric points and normal fixed for the
-//               step: for crossing axes n . (p_a - p_b) is their distance wherever they slide);
+//               step: for crossing axes n . (p_a - p_b) is their distance wherever they slide),
+//               except contacts whose segments can travel a quarter segment against each other
+//               before the next search (a falling pile): those track their closest points;
 //   velocities: relative normal velocity set to -e times the incoming one, Coulomb friction
 //               bounded by mu times the normal velocity change.
 // Tools are infinite-mass bodies (weight 0). Their contacts are solved first and noodle pairs
@@ -14,9 +16,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 
+#include "bake/sim/segment_distance.hpp"
 #include "bake/sim/step_phases.hpp"
 
 namespace np::sim {
@@ -119,6 +120,29 @@ void for_each_contact(Scratch::Impl& w, bool active_only, F&& f) {
   phase(2 * kContactSlabs - 1, 1, 1);                         // contacts spanning more
 }
 
+// The constraint of contact c at the current positions: C = n . (p_a - p_b) - D (< 0: too
+// close). A tracked contact first moves its points and normal to the current closest points,
+// unless the axes have passed each other (their offset points against the normal it had), when
+// it keeps the normal and pushes them back along it.
+inline double contact_gap(const Model& m, const State& st, Contact& c, Eigen::Index ia, Eigen::Index ib) {
+  const double D = m.contact_distance_m;
+  if (c.tracked) {
+    double s = 0.0, t = 0.0, d[3];
+    const double d2 = closest_params(st.x, ia, ib, s, t, d);
+    const Eigen::Vector3d delta(d[0], d[1], d[2]);
+    const double along = c.normal().dot(delta);
+    c.s = static_cast<float>(s);
+    c.t = static_cast<float>(t);
+    if (along > 0.0 && d2 > 1e-24) {
+      const double dist = std::sqrt(d2);
+      c.n = (delta / dist).cast<float>();
+      return dist - D;
+    }
+    return along - D;
+  }
+  return c.normal().dot(lerp(st.x, ia, c.s) - lerp(st.x, ib, c.t)) - D;
+}
+
 }  // namespace
 
 void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
@@ -203,8 +227,13 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
   }, min_per_worker);
 }
 
-void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
-  constexpr int passes = 2;  // more were measured to leave more overlap in a landing pile, not less
+void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_contact) {
+  // Passes: two suffice for a pile at rest or stirred. A landing pile (1000 x 40: a 70 cm stack
+  // arriving at up to 3.7 m/s) compresses its lower layers by millimetres per substep; measured
+  // there, checking every step of the landing: 223 interpenetrating pairs with the second pass
+  // over the first pass's active contacts only, 31 with it over every contact, 5 with three
+  // such passes, none with four.
+  const int passes = every_contact ? 4 : 2;  // more were measured to leave more overlap in a landing pile, not less
   const double D = m.contact_distance_m;
   const double wi = m.inv_mass;
   std::int32_t active = 0;
@@ -230,49 +259,48 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
       }
     }
   };
-  tools_pass(true);
-  for (auto& wb : w.workers) wb.count = 0;
-  w.active_count.fill(0);
-  for_each_contact(w, false, [&](int worker, int g, std::int64_t k) {
+  // One noodle contact in one pass. The first time a substep finds it closer than D, it becomes
+  // active: listed for the later passes and the velocities, its approach speed and pins taken.
+  auto solve = [&](int worker, int g, std::int64_t k, bool first) {
     Contact& c = w.contacts[uz(k)];
     const Eigen::Index ia = m.seg_mass[uz(c.a)];
     const Eigen::Index ib = m.seg_mass[uz(c.b)];
+    const double C = contact_gap(m, st, c, ia, ib);
     const Eigen::Vector3d n = c.normal();
-    const double C = n.dot(lerp(st.x, ia, c.s) - lerp(st.x, ib, c.t)) - D;
-    c.active = C < 0.0;
-    if (!c.active) return;
-    w.active[uz(w.contact_group[uz(g)] + w.active_count[uz(g)]++)] = k;
-    // The approach speed before any response of this substep (velocities change only later).
-    c.vn_pre = n.dot(lerp(st.v, ia, c.s) - lerp(st.v, ib, c.t));
-    c.pinned = pins(m, st, w, ia, ib, n);
+    if (first) c.active = false;
+    if (C >= 0.0) return;
+    if (!c.active) {
+      c.active = true;
+      w.active[uz(w.contact_group[uz(g)] + w.active_count[uz(g)]++)] = k;
+      // The approach speed before any response of this substep (velocities change only later).
+      c.vn_pre = n.dot(lerp(st.v, ia, c.s) - lerp(st.v, ib, c.t));
+      c.pinned = pins(m, st, w, ia, ib, n);
+      ++w.workers[uz(worker)].count;
+    }
     const Weights wt = contact_weights(wi, c.pinned);
     const double W = wt.sum(c.s, c.t);
     if (W <= 0.0) return;
     const double dl = -C / W;
     apply2(st.x, ia, c.s, wt.a0, wt.a1, n, dl);
     apply2(st.x, ib, c.t, wt.b0, wt.b1, n, -dl);
-    ++w.workers[uz(worker)].count;
-  });
-  for (const auto& wb : w.workers) active += static_cast<std::int32_t>(wb.count);
-  // A second pass over the contacts the first one acted on: in a pile one pass leaves a noodle
-  // squeezed between two others (or a tool) pushed back in by the second correction (stacks
-  // converge slowly under Gauss-Seidel); the active contacts are the few that need it.
+  };
+  tools_pass(true);
+  for (auto& wb : w.workers) wb.count = 0;
+  w.active_count.fill(0);
+  for_each_contact(w, false, [&](int worker, int g, std::int64_t k) { solve(worker, g, k, true); });
+  // Later passes: in a pile one pass leaves a noodle squeezed between two others (or a tool)
+  // pushed back in by the second correction (stacks converge slowly under Gauss-Seidel). While
+  // the pile moves fast (`every_contact`) corrections are large and reach contacts the first
+  // pass left inactive, so every contact is visited again; otherwise the active ones suffice.
   for (int pass = 1; pass < passes; ++pass) {
     tools_pass(false);
-    for_each_contact(w, true, [&](int, int, std::int64_t k) {
-      const Contact& c = w.contacts[uz(k)];
-      const Eigen::Index ia = m.seg_mass[uz(c.a)];
-      const Eigen::Index ib = m.seg_mass[uz(c.b)];
-      const Eigen::Vector3d n = c.normal();
-      const double C = n.dot(lerp(st.x, ia, c.s) - lerp(st.x, ib, c.t)) - D;
-      if (C >= 0.0) return;
-      const Weights wt = contact_weights(wi, c.pinned);
-      const double W = wt.sum(c.s, c.t);
-      if (W <= 0.0) return;
-      apply2(st.x, ia, c.s, wt.a0, wt.a1, n, -C / W);
-      apply2(st.x, ib, c.t, wt.b0, wt.b1, n, C / W);
-    });
+    if (every_contact) {
+      for_each_contact(w, false, [&](int worker, int g, std::int64_t k) { solve(worker, g, k, false); });
+    } else {
+      for_each_contact(w, true, [&](int worker, int g, std::int64_t k) { solve(worker, g, k, false); });
+    }
   }
+  for (const auto& wb : w.workers) active += static_cast<std::int32_t>(wb.count);
   for (std::int32_t k : w.held) w.held_n.col(k).setZero(), w.held_flag[uz(k)] = 0;
   w.held.clear();
   w.last_contacts = std::max(w.last_contacts, active);

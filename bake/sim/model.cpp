@@ -120,6 +120,7 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   tool_prev.resize(3, model.tools);
   tool_sweep.resize(uz(model.tools));
   tool_segments.reserve(G);
+  near_tool.assign(G, 0);
   lambda_stretch.assign(G, 0.0);
   lambda_bend.assign(G, 0.0);
   link_dir.assign(6 * G, 0.0);

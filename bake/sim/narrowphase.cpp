@@ -72,6 +72,9 @@ void narrow_phase(const Model& m, const State& st, Scratch::Impl& w) {
 
 void contact_candidates(const Model& m, const State& st, Scratch::Impl& w) {
   const double D = m.contact_distance_m;
+  // Contacts whose segments can travel more than a quarter segment against each other before
+  // the next search have their closest points tracked (see impulse_positions).
+  const double track_travel = 0.25 * (m.rest_length_m.empty() ? 0.0 : m.rest_length_m[0]) + 2.0 * w.reach_base;
   // Bounding spheres at the step's start, grown by the segments' reach.
   segment_spheres(m, st.x, w, [&](std::int64_t g, Eigen::Index) { return w.reach[uz(g)]; });
   for (auto& wb : w.workers) wb.contacts.clear();
@@ -84,7 +87,8 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w) {
       const Eigen::Index ib = m.seg_mass[uz(pr.b)];
       double cs = 0.0, ct = 0.0, delta[3];
       const double d2 = closest_params(st.x, ia, ib, cs, ct, delta);
-      const double keep = D + w.reach[uz(pr.a)] + w.reach[uz(pr.b)];
+      const double reach = w.reach[uz(pr.a)] + w.reach[uz(pr.b)];
+      const double keep = D + reach;
       if (d2 >= keep * keep) continue;
       const double dist = std::sqrt(d2);
       Contact c;
@@ -104,6 +108,7 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w) {
       c.n = n.cast<float>();
       c.d0 = static_cast<float>(dist);
       c.d1 = c.d0;
+      c.tracked = reach > track_travel || (w.near_tool[uz(pr.a)] | w.near_tool[uz(pr.b)]) != 0;
       list.push_back(c);
     }
   }, 512);
@@ -113,16 +118,16 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w) {
 void tool_candidates(const Model& m, const State& st, Scratch::Impl& w) {
   // Segments that can reach a tool this step: within the tool's sweep box grown by its radius,
   // D/2, and twice what the segment can travel in the step at its speed (plus g dt^2 and D).
+  // Segments a segment length and D further out are still "near" (w.near_tool): a tool can
+  // shove them through a neighbour within the step, so their noodle contacts are tracked.
   w.tool_segments.clear();
+  std::fill(w.near_tool.begin(), w.near_tool.end(), std::uint8_t{0});
   if (m.tools == 0) return;
-  if (w.full_tool_scan) {
-    for (std::int32_t g = 0; g < m.segments; ++g) w.tool_segments.push_back(g);
-    return;
-  }
   tool_sweeps(m, st, w);
   const double D = m.contact_distance_m;
   const double dt = m.dt_s;
   const double base = 2.0 * m.gravity.norm() * dt * dt + D;
+  const double near = (m.rest_length_m.empty() ? 0.0 : m.rest_length_m[0]) + D;
   for (auto& wb : w.workers) wb.segments.clear();
   w.pool.run(m.segments, [&](int worker, std::int64_t b, std::int64_t e) {
     auto& list = w.workers[uz(worker)].segments;
@@ -133,16 +138,20 @@ void tool_candidates(const Model& m, const State& st, Scratch::Impl& w) {
       const double xlo = std::min(st.x(0, i), st.x(0, i + 1)), xhi = std::max(st.x(0, i), st.x(0, i + 1));
       const double ylo = std::min(st.x(1, i), st.x(1, i + 1)), yhi = std::max(st.x(1, i), st.x(1, i + 1));
       const double zlo = std::min(st.x(2, i), st.x(2, i + 1));
+      bool candidate = w.full_tool_scan;  // tests: every segment
       for (int k = 0; k < m.tools; ++k) {
         const ToolSpec& ts = m.spec.tools[uz(k)];
         const double grow = ts.radius_m + 0.5 * D + margin;
         const auto& sw = w.tool_sweep[uz(k)];
-        if (xlo <= sw[2] + grow && xhi >= sw[0] - grow && ylo <= sw[3] + grow && yhi >= sw[1] - grow &&
-            zlo <= ts.height_m + grow) {
-          list.push_back(static_cast<std::int32_t>(g));
-          break;
+        auto within = [&](double r) {
+          return xlo <= sw[2] + r && xhi >= sw[0] - r && ylo <= sw[3] + r && yhi >= sw[1] - r && zlo <= ts.height_m + r;
+        };
+        if (within(grow + near)) {
+          w.near_tool[uz(g)] = 1;
+          candidate = candidate || within(grow);
         }
       }
+      if (candidate) list.push_back(static_cast<std::int32_t>(g));
     }
   }, 512);
   for (const auto& wb : w.workers) w.tool_segments.insert(w.tool_segments.end(), wb.segments.begin(), wb.segments.end());

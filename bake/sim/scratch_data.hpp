@@ -42,6 +42,9 @@ struct Contact {
   bool active = false;    ///< the response acted on this contact
   std::uint8_t pinned = 0;///< bits a0, a1, b0, b1: masses the floor holds against this contact
   std::uint8_t group = 0; ///< solve group (group_contacts)
+  /// The segments can move a good part of a segment length against each other before the
+  /// contact is found again: the position passes track its closest points (impulse model).
+  bool tracked = false;
   Eigen::Vector3d normal() const { return n.cast<double>(); }
 };
 
@@ -114,6 +117,7 @@ struct Scratch::Impl {
   std::vector<std::array<double, 4>> tool_sweep;  ///< [T] m, xy box (lo x, lo y, hi x, hi y) of
                                                   ///< each tool's feet over the coming step
   std::vector<std::int32_t> tool_segments;        ///< segments that can reach a tool this step
+  std::vector<std::uint8_t> near_tool;            ///< [G] 1: a tool can shove the segment this step
   bool full_tool_scan = false;                    ///< tests: every segment is a tool candidate
   std::vector<double> lambda_stretch;  ///< [G] XPBD multipliers (iterations > 1)
   std::vector<double> lambda_bend;     ///< [G]
@@ -135,6 +139,7 @@ struct Scratch::Impl {
   std::vector<WorkerBuffers> workers;  ///< [threads]
   std::vector<SegmentPair> pairs;      ///< candidate pairs, sorted
   std::vector<double> reach;           ///< [G] m, contact reach of each segment (impulse model)
+  double reach_base = 0.0;             ///< m, the part of every reach that is not travel
   std::vector<Contact> contacts;       ///< the noodle contacts being solved, by group, each
                                        ///< group in pair order
   std::array<std::int64_t, kContactGroups + 1> contact_group{};  ///< first contact of each group

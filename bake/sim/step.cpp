@@ -110,7 +110,7 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
       advance_tools(m, st, w, t_end);
       tool_narrow_phase(m, st, w);     // tools move by script: their contacts every substep
       clock.mark(kTools);
-      impulse_positions(m, st, w);     // non-penetration along the normal
+      impulse_positions(m, st, w, every_substep);     // non-penetration along the normal
       clock.mark(kSolve);
       pan_positions(m, st, w);
       pan_velocities(m, st, w);

@@ -101,8 +101,10 @@ void tool_narrow_phase(const Model& model, const State& state, Scratch::Impl& w)
 void group_contacts(const Model& model, const State& state, Scratch::Impl& w);
 /// Impulse model, position part: pushes every contact to distance D along its normal with
 /// barycentric weights (Gauss-Seidel): tool contacts, the noodle contacts group by group (each
-/// group in pair order), then a second pass over the tool and noodle contacts the first acted on.
-void impulse_positions(const Model& model, State& state, Scratch::Impl& w);
+/// group in pair order), then a second pass over the tool contacts and either the noodle contacts
+/// the first acted on or, with `every_contact` (a fast pile), all of them. Tracked contacts
+/// (Contact::tracked) follow their segments' current closest points.
+void impulse_positions(const Model& model, State& state, Scratch::Impl& w, bool every_contact);
 /// Impulse model, velocity part: restitution e along the normal and Coulomb friction.
 void impulse_velocities(const Model& model, State& state, Scratch::Impl& w);
 /// Thesis model: approach [3.4] and distance [3.5] tests, averaged-segment exchange [3.6]-[3.8],

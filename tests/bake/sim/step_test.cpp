@@ -162,6 +162,32 @@ TEST_CASE("a stirred pile never interpenetrates", "[step][contact]") {
   CHECK(stats.max_strain < 0.1f);
 }
 
+TEST_CASE("a tall stack lands without interpenetrating", "[step][contact]") {
+  // 250 noodles started within 20 % of the pan radius stack a metre high; the top arrives at
+  // over 4 m/s and squeezes the lower layers by millimetres per substep. Checked at every step
+  // (with the later position passes over the first pass's active contacts only, as a pile at
+  // rest has them, 11 pairs interpenetrate here).
+  ModelSpec spec = test::small_scene(250, 10, 5);
+  spec.placement.radius_fraction = 0.2;
+  auto m = compile_model(spec);
+  State st = initial_state(*m);
+  double top = 0.0;
+  for (Eigen::Index i = 0; i < st.x.cols(); ++i) top = std::max(top, st.x(2, i));
+  REQUIRE(top > 0.9);
+  Scratch scratch(*m, 1);
+  Stats stats;
+  int worst = 0, contacts = 0;
+  const int steps = static_cast<int>(0.8 / m->dt_s);  // the top lands at about 0.45 s
+  for (int k = 0; k < steps; ++k) {
+    step(*m, st, scratch, stats);
+    worst = std::max(worst, static_cast<int>(stats.interpenetrations));
+    contacts = std::max(contacts, static_cast<int>(stats.contacts));
+  }
+  CHECK(worst == 0);
+  CHECK(contacts > 1000);
+  CHECK(stats.finite);
+}
+
 TEST_CASE("the interpenetration statistic equals a brute-force count", "[step][stats]") {
   // A crushed pile: every noodle squashed towards the centre, so many pairs overlap.
   const ModelSpec spec = test::small_scene(40, 8);
