@@ -120,27 +120,29 @@ void for_each_contact(Scratch::Impl& w, bool active_only, F&& f) {
   phase(2 * kContactSlabs - 1, 1, 1);                         // contacts spanning more
 }
 
-// The constraint of contact c at the current positions: C = n . (p_a - p_b) - D (< 0: too
-// close). A tracked contact first moves its points and normal to the current closest points,
-// unless the axes have passed each other (their offset points against the normal it had), when
-// it keeps the normal and pushes them back along it.
-inline double contact_gap(const Model& m, const State& st, Contact& c, Eigen::Index ia, Eigen::Index ib) {
-  const double D = m.contact_distance_m;
-  if (c.tracked) {
-    double s = 0.0, t = 0.0, d[3];
-    const double d2 = closest_params(st.x, ia, ib, s, t, d);
-    const Eigen::Vector3d delta(d[0], d[1], d[2]);
-    const double along = c.normal().dot(delta);
-    c.s = static_cast<float>(s);
-    c.t = static_cast<float>(t);
-    if (along > 0.0 && d2 > 1e-24) {
-      const double dist = std::sqrt(d2);
-      c.n = (delta / dist).cast<float>();
-      return dist - D;
-    }
-    return along - D;
+// A tracked contact's constraint: its points and normal first move to the current closest
+// points, unless the axes have passed each other (offset against the normal the contact had),
+// when it keeps the normal and pushes them back along it. Out of line: few contacts take it.
+[[gnu::noinline]] double tracked_gap(const Model& m, const State& st, Contact& c, Eigen::Index ia, Eigen::Index ib) {
+  double s = 0.0, t = 0.0, d[3];
+  const double d2 = closest_params(st.x, ia, ib, s, t, d);
+  const Eigen::Vector3d delta(d[0], d[1], d[2]);
+  const double along = c.normal().dot(delta);
+  c.s = static_cast<float>(s);
+  c.t = static_cast<float>(t);
+  if (along > 0.0 && d2 > 1e-24) {
+    const double dist = std::sqrt(d2);
+    c.n = (delta / dist).cast<float>();
+    return dist - m.contact_distance_m;
   }
-  return c.normal().dot(lerp(st.x, ia, c.s) - lerp(st.x, ib, c.t)) - D;
+  return along - m.contact_distance_m;
+}
+
+// The constraint of contact c at the current positions: C = n . (p_a - p_b) - D (< 0: too
+// close), at its fixed points and normal unless it is tracked.
+inline double contact_gap(const Model& m, const State& st, Contact& c, Eigen::Index ia, Eigen::Index ib) {
+  if (c.tracked) return tracked_gap(m, st, c, ia, ib);
+  return c.normal().dot(lerp(st.x, ia, c.s) - lerp(st.x, ib, c.t)) - m.contact_distance_m;
 }
 
 }  // namespace

@@ -37,12 +37,18 @@ class PhaseClock {
   double last_;
 };
 
-// Fastest mass speed, m/s.
-double max_speed(const State& st) {
-  double vmax2 = 0.0;
-  for (Eigen::Index i = 0; i < st.v.cols(); ++i) vmax2 = std::max(vmax2, st.v.col(i).squaredNorm());
-  return std::sqrt(vmax2);
+// How many masses move faster than `speed`.
+std::int64_t masses_faster(const State& st, double speed) {
+  std::int64_t n = 0;
+  for (Eigen::Index i = 0; i < st.v.cols(); ++i) n += st.v.col(i).squaredNorm() > speed * speed ? 1 : 0;
+  return n;
 }
+
+// The impulse model treats the pile as falling when more than one mass in this many moves
+// more than D in a step. A few fast masses (a noodle flicked by a chopstick) keep contacts found
+// once per step: theirs are tracked (narrowphase.cpp) and every contact gets four position
+// passes (impulse_positions), which measured as safe as finding them every substep and cheaper.
+constexpr std::int64_t kFallingShare = 32;
 
 enum { kBroad, kIntegrate, kTools, kNarrow, kSolve, kPan, kStats };
 
@@ -55,9 +61,11 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
   w.last_contacts = 0;  // the most contacts any substep resolved
   tool_candidates(m, st, w);  // segments a tool can reach this step
   clock.mark(kTools);
-  // While anything moves more than D in a step (a falling pile), contacts or candidate pairs are
-  // found every substep (see each branch).
-  const bool every_substep = max_speed(st) * m.dt_s > m.contact_distance_m && m.substeps > 1;
+  // While the pile falls (for the thesis model: while anything moves more than D in a step),
+  // contacts or candidate pairs are found every substep (see each branch).
+  const double fast = m.contact_distance_m / m.dt_s;
+  const std::int64_t fast_masses = masses_faster(st, fast);
+  const bool every_substep = m.substeps > 1 && (thesis ? fast_masses > 0 : fast_masses * kFallingShare > m.masses);
 
   if (thesis) {
     // The thesis's tests [3.4]/[3.5] compare distances at each substep's start and end, so its
@@ -92,8 +100,9 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
     // Impulse model: contacts are found once per step, at its start, for every pair that can
     // come within D this step (a speculative reach from the current speeds), and every substep
     // solves them with their points and normals fixed (Mueller et al. 2020 find contacts once
-    // per step too). While anything moves faster than D per step (a falling pile landing) the
-    // contacts are found every substep instead.
+    // per step too). While more than 1/kFallingShare of the masses move faster than D per step
+    // (a pile falling in) the contacts are found every substep instead; while any does, every
+    // contact gets four position passes.
     const double horizon_s = every_substep ? m.h_s : m.dt_s;
     for (int k = 0; k < m.substeps; ++k) {
       if (k == 0 || every_substep) {
@@ -110,7 +119,7 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
       advance_tools(m, st, w, t_end);
       tool_narrow_phase(m, st, w);     // tools move by script: their contacts every substep
       clock.mark(kTools);
-      impulse_positions(m, st, w, every_substep);     // non-penetration along the normal
+      impulse_positions(m, st, w, fast_masses > 0);     // non-penetration along the normal
       clock.mark(kSolve);
       pan_positions(m, st, w);
       pan_velocities(m, st, w);
