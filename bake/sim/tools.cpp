@@ -81,6 +81,22 @@ void advance_tools(const Model& m, State& st, Scratch::Impl& w, double t_end_s) 
         p = c + rel * (t.radius_path_m / r);
         heading = std::atan2(-rel.y(), -rel.x()) + rng.uniform(-1.0, 1.0);
       }
+      // Chopsticks are solid: a walk never closes on another tool to less than a noodle's room
+      // (two diameters between their surfaces); it stays put this substep and turns away. A
+      // noodle caught in a narrower gap between two infinite-mass tools could only be crushed.
+      const Eigen::Vector2d here = st.tool.col(k).head<2>();
+      for (int j = 0; j < m.tools; ++j) {
+        if (j == k) continue;
+        const Eigen::Vector2d other = st.tool.col(j).head<2>();
+        const double room = t.radius_m + m.spec.tools[uz(j)].radius_m + 2.0 * m.contact_distance_m;
+        const double d_new = (p - other).norm();
+        if (d_new < room && d_new < (here - other).norm()) {
+          p = here;
+          const Eigen::Vector2d away = here - other;
+          heading = std::atan2(away.y(), away.x()) + rng.uniform(-1.0, 1.0);
+          break;
+        }
+      }
       st.tool_aux(0, k) = std::remainder(heading, kTwoPi);
     } else {
       p = scripted_position(t, t_end_s);

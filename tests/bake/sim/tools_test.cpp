@@ -74,6 +74,39 @@ TEST_CASE("the random walk moves at its speed and stays within its radius", "[to
   CHECK(path == Approx(0.2 * 3.0).epsilon(0.1));  // clamping at the bound shortens it a little
 }
 
+TEST_CASE("random walks in one region never close on each other", "[tools]") {
+  // Three walks sharing a small region (they would cross every few seconds): every one keeps
+  // two noodle diameters between its surface and the others'.
+  ToolSpec a;
+  a.path = PathKind::kRandomWalk;
+  a.radius_path_m = 0.03;
+  a.speed_m_s = 0.2;
+  ToolSpec b = a;
+  b.center_x_m = 0.015;
+  b.radius_m = 0.003;
+  ToolSpec c = a;
+  c.center_y_m = 0.015;
+  ModelSpec spec = test::small_scene(1, 2);
+  spec.tools = {a, b, c};
+  auto m = compile_model(spec);
+  State st = initial_state(*m);
+  Scratch scratch(*m, 1);
+  Stats stats;
+  const double D = m->contact_distance_m;
+  double closest_gap = 1.0;  // between tool surfaces
+  const int steps = static_cast<int>(20.0 / m->dt_s);
+  for (int k = 0; k < steps; ++k) {
+    step(*m, st, scratch, stats);
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j) {
+        const double axes = (st.tool.col(i) - st.tool.col(j)).head<2>().norm();
+        closest_gap = std::min(closest_gap, axes - spec.tools[uz(i)].radius_m - spec.tools[uz(j)].radius_m);
+      }
+  }
+  CHECK(closest_gap >= 2.0 * D - 1e-12);
+  CHECK(closest_gap < 2.5 * D);  // they did come that close: the rule was what kept them apart
+}
+
 TEST_CASE("tool contacts from the step's candidate segments equal a scan of every segment", "[tools][contact]") {
   // Random walks and a fast circle (0.63 m/s) stirring a pile: any tool contact the prefilter
   // missed would change the trajectory.
