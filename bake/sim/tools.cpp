@@ -81,14 +81,15 @@ void advance_tools(const Model& m, State& st, Scratch::Impl& w, double t_end_s) 
         p = c + rel * (t.radius_path_m / r);
         heading = std::atan2(-rel.y(), -rel.x()) + rng.uniform(-1.0, 1.0);
       }
-      // Chopsticks are solid: a walk never closes on another tool to less than a noodle's room
-      // (two diameters between their surfaces); it stays put this substep and turns away. A
-      // noodle caught in a narrower gap between two infinite-mass tools could only be crushed.
+      // Chopsticks are solid: a walk never closes on another tool to less than five noodle
+      // diameters between their surfaces; it stays put this substep and turns away. Noodles
+      // caught in a narrow gap between two infinite-mass tools closing on each other can only
+      // be crushed (the 1000 x 40 benchmark crushed a pile six layers deep in a 5.6 mm gap).
       const Eigen::Vector2d here = st.tool.col(k).head<2>();
       for (int j = 0; j < m.tools; ++j) {
         if (j == k) continue;
         const Eigen::Vector2d other = st.tool.col(j).head<2>();
-        const double room = t.radius_m + m.spec.tools[uz(j)].radius_m + 2.0 * m.contact_distance_m;
+        const double room = t.radius_m + m.spec.tools[uz(j)].radius_m + 5.0 * m.contact_distance_m;
         const double d_new = (p - other).norm();
         if (d_new < room && d_new < (here - other).norm()) {
           p = here;

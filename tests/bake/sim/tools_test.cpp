@@ -76,16 +76,16 @@ TEST_CASE("the random walk moves at its speed and stays within its radius", "[to
 
 TEST_CASE("random walks in one region never close on each other", "[tools]") {
   // Three walks sharing a small region (they would cross every few seconds): every one keeps
-  // two noodle diameters between its surface and the others'.
+  // five noodle diameters between its surface and the others'.
   ToolSpec a;
   a.path = PathKind::kRandomWalk;
   a.radius_path_m = 0.03;
   a.speed_m_s = 0.2;
   ToolSpec b = a;
-  b.center_x_m = 0.015;
+  b.center_x_m = 0.025;
   b.radius_m = 0.003;
   ToolSpec c = a;
-  c.center_y_m = 0.015;
+  c.center_y_m = 0.025;
   ModelSpec spec = test::small_scene(1, 2);
   spec.tools = {a, b, c};
   auto m = compile_model(spec);
@@ -103,8 +103,8 @@ TEST_CASE("random walks in one region never close on each other", "[tools]") {
         closest_gap = std::min(closest_gap, axes - spec.tools[uz(i)].radius_m - spec.tools[uz(j)].radius_m);
       }
   }
-  CHECK(closest_gap >= 2.0 * D - 1e-12);
-  CHECK(closest_gap < 2.5 * D);  // they did come that close: the rule was what kept them apart
+  CHECK(closest_gap >= 5.0 * D - 1e-12);
+  CHECK(closest_gap < 5.5 * D);  // they did come that close: the rule was what kept them apart
 }
 
 TEST_CASE("tool contacts from the step's candidate segments equal a scan of every segment", "[tools][contact]") {
