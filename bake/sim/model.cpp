@@ -140,7 +140,6 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   aabb.resize(G);
   grow.resize(G);
   sphere.resize(G);
-  probe.resize(G);
   grid.range.resize(G);
   grid.max_cells = static_cast<std::int64_t>(std::max<std::size_t>(4 * G, 1 << 16));
   grid.cell_begin.resize(uz(grid.max_cells) + 1);

@@ -75,36 +75,19 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w) {
   // Contacts whose segments can travel more than a quarter segment against each other before
   // the next search have their closest points tracked (see impulse_positions).
   const double track_travel = 0.25 * (m.rest_length_m.empty() ? 0.0 : m.rest_length_m[0]) + 2.0 * w.reach_base;
-  // What a pair test reads of each segment, in one record (one cache miss for the random one):
-  // its bounding sphere at the step's start grown by its reach, the reach, its first mass and
-  // whether a tool is near.
-  w.pool.run(m.segments, [&](int, std::int64_t b, std::int64_t e) {
-    for (auto g = b; g < e; ++g) {
-      const Eigen::Index i = m.seg_mass[uz(g)];
-      SegmentProbe& q = w.probe[uz(g)];
-      const Eigen::Vector3d mid = 0.5 * (st.x.col(i) + st.x.col(i + 1));
-      q.centre = {mid.x(), mid.y(), mid.z()};
-      q.reach = w.reach[uz(g)];
-      q.radius = 0.5 * (st.x.col(i + 1) - st.x.col(i)).norm() + q.reach;
-      q.mass = static_cast<std::int32_t>(i);
-      q.near_tool = w.near_tool[uz(g)];
-    }
-  }, 512);
+  // Bounding spheres at the step's start, grown by the segments' reach.
+  segment_spheres(m, st.x, w, [&](std::int64_t g, Eigen::Index) { return w.reach[uz(g)]; });
   for (auto& wb : w.workers) wb.contacts.clear();
   w.pool.run(static_cast<std::int64_t>(w.pairs.size()), [&](int worker, std::int64_t b, std::int64_t e) {
     auto& list = w.workers[uz(worker)].contacts;
     for (auto k = b; k < e; ++k) {
       const SegmentPair pr = w.pairs[uz(k)];
-      const SegmentProbe& qa = w.probe[uz(pr.a)];
-      const SegmentProbe& qb = w.probe[uz(pr.b)];
-      const double apart = qa.radius + qb.radius + D;
-      const double dx = qa.centre[0] - qb.centre[0], dy = qa.centre[1] - qb.centre[1], dz = qa.centre[2] - qb.centre[2];
-      if (dx * dx + dy * dy + dz * dz >= apart * apart) continue;  // the bounding spheres are apart
-      const Eigen::Index ia = qa.mass;
-      const Eigen::Index ib = qb.mass;
+      if (spheres_apart(w, pr, D)) continue;
+      const Eigen::Index ia = m.seg_mass[uz(pr.a)];
+      const Eigen::Index ib = m.seg_mass[uz(pr.b)];
       double cs = 0.0, ct = 0.0, delta[3];
       const double d2 = closest_params(st.x, ia, ib, cs, ct, delta);
-      const double reach = qa.reach + qb.reach;
+      const double reach = w.reach[uz(pr.a)] + w.reach[uz(pr.b)];
       const double keep = D + reach;
       if (d2 >= keep * keep) continue;
       const double dist = std::sqrt(d2);
@@ -125,7 +108,7 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w) {
       c.n = n.cast<float>();
       c.d0 = static_cast<float>(dist);
       c.d1 = c.d0;
-      c.tracked = reach > track_travel || (qa.near_tool | qb.near_tool) != 0;
+      c.tracked = reach > track_travel || (w.near_tool[uz(pr.a)] | w.near_tool[uz(pr.b)]) != 0;
       list.push_back(c);
     }
   }, 512);

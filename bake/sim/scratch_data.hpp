@@ -93,15 +93,6 @@ struct GridScratch {
   std::int64_t max_cells = 0;                      ///< capacity of cell_begin - 1
 };
 
-/// One segment as the impulse model's pair test reads it (contact_candidates), in one record.
-struct SegmentProbe {
-  std::array<double, 3> centre{};  ///< m, midpoint at the step's start
-  double radius = 0.0;             ///< m, half the length plus the reach: a bounding sphere
-  double reach = 0.0;              ///< m, Scratch::Impl::reach
-  std::int32_t mass = 0;           ///< first mass
-  std::uint8_t near_tool = 0;      ///< Scratch::Impl::near_tool
-};
-
 /// Per-worker outputs, merged in worker order.
 struct WorkerBuffers {
   std::vector<SegmentPair> pairs;
@@ -144,7 +135,6 @@ struct Scratch::Impl {
   /// Per-segment bounding spheres of one substep: midpoint at x_prev (xyz), radius (half the
   /// length) plus how far the segment's masses move this substep, m. [G x 4]
   std::vector<std::array<double, 4>> sphere;
-  std::vector<SegmentProbe> probe;     ///< [G] contact_candidates' per-segment record
   GridScratch grid;
   std::vector<WorkerBuffers> workers;  ///< [threads]
   std::vector<SegmentPair> pairs;      ///< candidate pairs, sorted
