@@ -143,23 +143,33 @@ TEST_CASE("in a dense, deep pile the buffers stop growing once it has landed", "
   }
 }
 
-TEST_CASE("a stirred pile never interpenetrates", "[step][contact]") {
-  const ModelSpec spec = test::stirred_scene(30, 12);
-  auto m = compile_model(spec);
-  State st = initial_state(*m);
-  Scratch scratch(*m, 1);
-  Stats stats;
-  int worst = 0;
+namespace {
+// Steps `seconds` with the interpenetration count of every step; the worst counts seen.
+struct Worst {
+  int interpenetrations = 0;
   int contacts = 0;
-  const int steps = static_cast<int>(2.0 / m->dt_s);
+  Stats last;
+};
+Worst step_for(const Model& m, State& st, double seconds) {
+  Scratch scratch(m, 1);
+  Worst out;
+  const int steps = static_cast<int>(seconds / m.dt_s);
   for (int k = 0; k < steps; ++k) {
-    step(*m, st, scratch, stats);
-    worst = std::max(worst, static_cast<int>(stats.interpenetrations));
-    contacts = std::max(contacts, static_cast<int>(stats.contacts));
+    step(m, st, scratch, out.last);
+    out.interpenetrations = std::max(out.interpenetrations, static_cast<int>(out.last.interpenetrations));
+    out.contacts = std::max(out.contacts, static_cast<int>(out.last.contacts));
   }
-  CHECK(worst == 0);
-  CHECK(contacts > 10);
-  CHECK(stats.max_strain < 0.1f);
+  return out;
+}
+}  // namespace
+
+TEST_CASE("a stirred pile never interpenetrates", "[step][contact]") {
+  auto m = compile_model(test::stirred_scene(30, 12));
+  State st = initial_state(*m);
+  const Worst w = step_for(*m, st, 2.0);
+  CHECK(w.interpenetrations == 0);
+  CHECK(w.contacts > 10);
+  CHECK(w.last.max_strain < 0.1f);
 }
 
 TEST_CASE("a tall stack lands without interpenetrating", "[step][contact]") {
@@ -174,18 +184,10 @@ TEST_CASE("a tall stack lands without interpenetrating", "[step][contact]") {
   double top = 0.0;
   for (Eigen::Index i = 0; i < st.x.cols(); ++i) top = std::max(top, st.x(2, i));
   REQUIRE(top > 0.9);
-  Scratch scratch(*m, 1);
-  Stats stats;
-  int worst = 0, contacts = 0;
-  const int steps = static_cast<int>(0.8 / m->dt_s);  // the top lands at about 0.45 s
-  for (int k = 0; k < steps; ++k) {
-    step(*m, st, scratch, stats);
-    worst = std::max(worst, static_cast<int>(stats.interpenetrations));
-    contacts = std::max(contacts, static_cast<int>(stats.contacts));
-  }
-  CHECK(worst == 0);
-  CHECK(contacts > 1000);
-  CHECK(stats.finite);
+  const Worst w = step_for(*m, st, 0.8);  // the top lands at about 0.45 s
+  CHECK(w.interpenetrations == 0);
+  CHECK(w.contacts > 1000);
+  CHECK(w.last.finite);
 }
 
 TEST_CASE("the interpenetration statistic equals a brute-force count", "[step][stats]") {
