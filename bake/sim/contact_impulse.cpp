@@ -5,7 +5,8 @@
 //               contacts found at the step's start (barycentric points and normal fixed for the
 //               step: for crossing axes n . (p_a - p_b) is their distance wherever they slide),
 //               except contacts whose segments can travel a quarter segment against each other
-//               before the next search (a falling pile): those track their closest points;
+//               before the next search, or that lie near a tool's path: those track their
+//               closest points;
 //   velocities: relative normal velocity set to -e times the incoming one, Coulomb friction
 //               bounded by mu times the normal velocity change.
 // Tools are infinite-mass bodies (weight 0). Their contacts are solved first and noodle pairs
@@ -235,7 +236,7 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
   // there, checking every step of the landing: 223 interpenetrating pairs with the second pass
   // over the first pass's active contacts only, 31 with it over every contact, 5 with three
   // such passes, none with four.
-  const int passes = every_contact ? 4 : 2;  // more were measured to leave more overlap in a landing pile, not less
+  const int passes = every_contact ? 4 : 2;
   const double D = m.contact_distance_m;
   const double wi = m.inv_mass;
   std::int32_t active = 0;

@@ -101,9 +101,10 @@ void tool_narrow_phase(const Model& model, const State& state, Scratch::Impl& w)
 void group_contacts(const Model& model, const State& state, Scratch::Impl& w);
 /// Impulse model, position part: pushes every contact to distance D along its normal with
 /// barycentric weights (Gauss-Seidel): tool contacts, the noodle contacts group by group (each
-/// group in pair order), then a second pass over the tool contacts and either the noodle contacts
-/// the first acted on or, with `every_contact` (a fast pile), all of them. Tracked contacts
-/// (Contact::tracked) follow their segments' current closest points.
+/// group in pair order), then a second pass over the tool contacts and the noodle contacts the
+/// first acted on or, with `every_contact` (some mass moves more than D this step), three more
+/// passes over the tool contacts and every noodle contact. Tracked contacts (Contact::tracked)
+/// follow their segments' current closest points.
 void impulse_positions(const Model& model, State& state, Scratch::Impl& w, bool every_contact);
 /// Impulse model, velocity part: restitution e along the normal and Coulomb friction.
 void impulse_velocities(const Model& model, State& state, Scratch::Impl& w);
