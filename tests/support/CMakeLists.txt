@@ -8,9 +8,14 @@ target_compile_definitions(np_test_support PUBLIC
   NP_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 # np_add_test(NAME SOURCES... LIBS ...): one Catch2 executable, each TEST_CASE registered with CTest.
+# A sanitized Debug build runs the simulation tests some 50 times slower, hence its longer limit.
 function(np_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain np_test_support np_warnings ${ARG_LIBS})
-  catch_discover_tests(${name} PROPERTIES TIMEOUT 300)
+  set(timeout 300)
+  if(NP_SANITIZE)
+    set(timeout 1800)
+  endif()
+  catch_discover_tests(${name} PROPERTIES TIMEOUT ${timeout})
 endfunction()
