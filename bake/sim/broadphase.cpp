@@ -63,8 +63,7 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
   // share and D/20. Boxes grown by D/2 + reach overlap for every pair whose axes can come within
   // D + reach_a + reach_b, the most the contact narrow phase keeps.
   const double D = m.contact_distance_m;
-  const double base = m.gravity.norm() * dt * dt + 0.05 * D;
-  w.reach_base = base;
+  const double base = reach_margin(m, dt);
   w.pool.run(m.segments, [&](int, std::int64_t b, std::int64_t e) {
     for (auto g = b; g < e; ++g) {
       const Eigen::Index i = m.seg_mass[uz(g)];

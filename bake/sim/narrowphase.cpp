@@ -70,11 +70,11 @@ void narrow_phase(const Model& m, const State& st, Scratch::Impl& w) {
   tool_narrow_phase(m, st, w);
 }
 
-void contact_candidates(const Model& m, const State& st, Scratch::Impl& w) {
+void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, double dt_s) {
   const double D = m.contact_distance_m;
   // Contacts whose segments can travel more than a quarter segment against each other before
   // the next search have their closest points tracked (see impulse_positions).
-  const double track_travel = 0.25 * (m.rest_length_m.empty() ? 0.0 : m.rest_length_m[0]) + 2.0 * w.reach_base;
+  const double track_travel = 0.25 * (m.rest_length_m.empty() ? 0.0 : m.rest_length_m[0]) + 2.0 * reach_margin(m, dt_s);
   // Bounding spheres at the step's start, grown by the segments' reach.
   segment_spheres(m, st.x, w, [&](std::int64_t g, Eigen::Index) { return w.reach[uz(g)]; });
   for (auto& wb : w.workers) wb.contacts.clear();

@@ -139,7 +139,6 @@ struct Scratch::Impl {
   std::vector<WorkerBuffers> workers;  ///< [threads]
   std::vector<SegmentPair> pairs;      ///< candidate pairs, sorted
   std::vector<double> reach;           ///< [G] m, contact reach of each segment (impulse model)
-  double reach_base = 0.0;             ///< m, the part of every reach that is not travel
   std::vector<Contact> contacts;       ///< the noodle contacts being solved, by group, each
                                        ///< group in pair order
   std::array<std::int64_t, kContactGroups + 1> contact_group{};  ///< first contact of each group

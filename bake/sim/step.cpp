@@ -109,7 +109,7 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
         find_candidate_pairs(m, st, w, horizon_s);
         if (w.profiling) ++w.times.broad_queries;
         clock.mark(kBroad);
-        contact_candidates(m, st, w);  // closest points of the candidate pairs
+        contact_candidates(m, st, w, horizon_s);  // closest points of the candidate pairs
         clock.mark(kNarrow);
         if (w.profiling) w.times.contacts += static_cast<std::int64_t>(w.contacts.size());
       }

@@ -49,6 +49,11 @@ void broadphase_grid(const Model& model, Scratch::Impl& w, std::vector<SegmentPa
 /// Keeps the pairs of `pairs` whose axes at `x` are within the sum of the two segments' box
 /// growths (w.grow): the exact-distance version of the box test, in the same order.
 void midphase(const Model& model, Scratch::Impl& w, std::vector<SegmentPair>& pairs, const Eigen::Matrix3Xd& x);
+/// The part of every segment's contact reach over `dt_s` that is not travel at its speed:
+/// gravity's share g dt^2 and D/20.
+inline double reach_margin(const Model& model, double dt_s) {
+  return model.gravity.norm() * dt_s * dt_s + 0.05 * model.contact_distance_m;
+}
 /// Impulse model: the contact reach of every segment over the next `dt_s` (w.reach: how far
 /// its faster mass travels in dt_s at its current speed, plus gravity's share and D/20), and
 /// w.pairs: every pair whose axes can come within D + reach_a + reach_b.
@@ -85,8 +90,9 @@ void narrow_phase(const Model& model, const State& state, Scratch::Impl& w);
 
 /// Impulse model, once per step: closest points of every candidate pair at the step's start;
 /// keeps in w.contacts (pair order) those within D + reach_a + reach_b, with their barycentric
-/// points and normal, which every substep of the step then solves.
-void contact_candidates(const Model& model, const State& state, Scratch::Impl& w);
+/// points and normal, which every substep of the step then solves. `dt_s` is the horizon the
+/// reaches were found for (find_candidate_pairs).
+void contact_candidates(const Model& model, const State& state, Scratch::Impl& w, double dt_s);
 /// The step's tool sweeps (w.tool_sweep) and the segments that can reach a tool in it
 /// (w.tool_segments, ascending): call at the step's start.
 void tool_candidates(const Model& model, const State& state, Scratch::Impl& w);
