@@ -47,7 +47,9 @@ std::int64_t masses_faster(const State& st, double speed) {
 // The impulse model treats the pile as falling when more than one mass in this many moves
 // more than D in a step. A few fast masses (a noodle flicked by a chopstick) keep contacts found
 // once per step: theirs are tracked (narrowphase.cpp) and every contact gets four position
-// passes (impulse_positions), which measured as safe as finding them every substep and cheaper.
+// passes (impulse_positions). Measured against finding contacts every substep for them: fewer
+// interpenetrations on stirred test scenes over six seeds (5 pair-steps against 20) and 3 %
+// faster on 200 x 24; no faster on 1000 x 40, where the four passes cost what the searches saved.
 constexpr std::int64_t kFallingShare = 32;
 
 enum { kBroad, kIntegrate, kTools, kNarrow, kSolve, kPan, kStats };
