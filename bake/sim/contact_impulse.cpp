@@ -297,11 +297,7 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
   // pass left inactive, so every contact is visited again; otherwise the active ones suffice.
   for (int pass = 1; pass < passes; ++pass) {
     tools_pass(false);
-    if (every_contact) {
-      for_each_contact(w, false, [&](int worker, int g, std::int64_t k) { solve(worker, g, k, false); });
-    } else {
-      for_each_contact(w, true, [&](int worker, int g, std::int64_t k) { solve(worker, g, k, false); });
-    }
+    for_each_contact(w, !every_contact, [&](int worker, int g, std::int64_t k) { solve(worker, g, k, false); });
   }
   for (const auto& wb : w.workers) active += static_cast<std::int32_t>(wb.count);
   for (std::int32_t k : w.held) w.held_n.col(k).setZero(), w.held_flag[uz(k)] = 0;
