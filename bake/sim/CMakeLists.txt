@@ -12,6 +12,7 @@ add_library(np_sim
   broadphase.cpp
   broadphase_brute.cpp
   broadphase_grid.cpp
+  pair_cache.cpp
   narrowphase.cpp
   contact_impulse.cpp
   contact_thesis.cpp

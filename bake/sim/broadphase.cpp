@@ -58,24 +58,6 @@ void midphase(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>& pairs,
   for (auto& wb : w.workers) pairs.insert(pairs.end(), wb.pairs.begin(), wb.pairs.end());
 }
 
-void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, double dt) {
-  // Reach: how far a segment's faster mass travels in dt at its current speed, plus gravity's
-  // share and D/20. Boxes grown by D/2 + reach overlap for every pair whose axes can come within
-  // D + reach_a + reach_b, the most the contact narrow phase keeps.
-  const double D = m.contact_distance_m;
-  const double base = reach_margin(m, dt);
-  w.pool.run(m.segments, [&](int, std::int64_t b, std::int64_t e) {
-    for (auto g = b; g < e; ++g) {
-      const Eigen::Index i = m.seg_mass[uz(g)];
-      const double speed = std::sqrt(std::max(st.v.col(i).squaredNorm(), st.v.col(i + 1).squaredNorm()));
-      const double reach = speed * dt + base;
-      w.reach[uz(g)] = reach;
-      set_box(w.aabb[uz(g)], st.x, i, 0.5 * D + reach);
-    }
-  }, 512);
-  find_pairs(m, w, w.pairs);
-}
-
 void find_pairs(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>& out) {
   if (m.spec.contact.broadphase == Broadphase::kBrute)
     broadphase_brute(m, w, out);

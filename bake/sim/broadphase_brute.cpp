@@ -24,4 +24,27 @@ void broadphase_brute(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>
   for (auto& wb : w.workers) out.insert(out.end(), wb.pairs.begin(), wb.pairs.end());
 }
 
+
+void broadphase_brute_of(const Model& m, Scratch::Impl& w, const std::vector<std::int32_t>& queries,
+                         const std::vector<std::uint8_t>& is_query, std::vector<SegmentPair>& out) {
+  const auto G = static_cast<std::int32_t>(m.segments);
+  for (auto& wb : w.workers) wb.pairs.clear();
+  w.pool.run(static_cast<std::int64_t>(queries.size()), [&](int worker, std::int64_t b, std::int64_t e) {
+    auto& list = w.workers[uz(worker)].pairs;
+    for (auto k = b; k < e; ++k) {
+      const std::int32_t q = queries[uz(k)];
+      const Aabb& A = w.aabb[uz(q)];
+      for (std::int32_t c = 0; c < G; ++c) {
+        if (c == q || (is_query[uz(c)] != 0 && c < q)) continue;
+        const Aabb& B = w.aabb[uz(c)];
+        const bool overlap = A.lo[0] <= B.hi[0] && B.lo[0] <= A.hi[0] && A.lo[1] <= B.hi[1] &&
+                             B.lo[1] <= A.hi[1] && A.lo[2] <= B.hi[2] && B.lo[2] <= A.hi[2];
+        if (overlap && !segments_adjacent(m, q, c)) list.push_back({std::min(q, c), std::max(q, c)});
+      }
+    }
+  }, 4);
+  out.clear();
+  for (auto& wb : w.workers) out.insert(out.end(), wb.pairs.begin(), wb.pairs.end());
+}
+
 }  // namespace np::sim

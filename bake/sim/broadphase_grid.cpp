@@ -69,44 +69,50 @@ inline std::int32_t cell_coord(double x, double origin, double inv_cell, std::in
   return static_cast<std::int32_t>(std::clamp(c, 0.0, static_cast<double>(n - 1)));
 }
 
-}  // namespace
+// The inclusive cell range r of a box; false, and r marked empty (hi x < lo x), when the box
+// is not finite or spans kMaxSpan cells or more on an axis (it goes to the oversize list).
+inline bool cell_range(const GridScratch& gs, const Aabb& box, std::array<std::int32_t, 6>& r) {
+  bool ok = finite_box(box);
+  for (int k = 0; k < 3 && ok; ++k) {
+    r[uz(k)] = cell_coord(box.lo[uz(k)], gs.origin[uz(k)], gs.inv_cell, gs.dims[uz(k)]);
+    r[uz(k) + 3] = cell_coord(box.hi[uz(k)], gs.origin[uz(k)], gs.inv_cell, gs.dims[uz(k)]);
+    ok = r[uz(k) + 3] - r[uz(k)] < kMaxSpan;
+  }
+  if (!ok) r[0] = -1, r[3] = -2;
+  return ok;
+}
 
-void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>& out) {
+// Calls f(cell index, x, y, z) for every cell of the inclusive range r (lo xyz, hi xyz).
+template <class F>
+void for_cells_of(const GridScratch& gs, const std::array<std::int32_t, 6>& r, F&& f) {
+  const std::int32_t nx = gs.dims[0], ny = gs.dims[1];
+  for (std::int32_t z = r[2]; z <= r[5]; ++z)
+    for (std::int32_t y = r[1]; y <= r[4]; ++y) {
+      const std::int64_t row = (std::int64_t(z) * ny + y) * nx;
+      for (std::int32_t x = r[0]; x <= r[3]; ++x) f(row + x, x, y, z);
+    }
+}
+
+// Lays the grid over w.aabb and lists every finite box in the cells it overlaps (steps 1 and 2).
+// False when the entries would not fit 32-bit offsets (the caller falls back to brute force).
+bool build(const Model& m, Scratch::Impl& w) {
   GridScratch& gs = w.grid;
   const auto G = static_cast<std::int32_t>(m.segments);
-  constexpr std::int32_t kOversize = -1;
   layout(m, w);
   const std::int32_t nx = gs.dims[0], ny = gs.dims[1];
   const std::int64_t cells = std::int64_t(nx) * ny * gs.dims[2];
 
   // 1. Cell ranges (parallel).
   w.pool.run(G, [&](int, std::int64_t b, std::int64_t e) {
-    for (auto g = b; g < e; ++g) {
-      auto& r = gs.range[uz(g)];
-      const Aabb& box = w.aabb[uz(g)];
-      bool ok = finite_box(box);
-      for (int k = 0; k < 3 && ok; ++k) {
-        r[uz(k)] = cell_coord(box.lo[uz(k)], gs.origin[uz(k)], gs.inv_cell, gs.dims[uz(k)]);
-        r[uz(k) + 3] = cell_coord(box.hi[uz(k)], gs.origin[uz(k)], gs.inv_cell, gs.dims[uz(k)]);
-        ok = r[uz(k) + 3] - r[uz(k)] < kMaxSpan;
-      }
-      if (!ok) r[0] = kOversize, r[3] = kOversize - 1;
-    }
+    for (auto g = b; g < e; ++g) cell_range(gs, w.aabb[uz(g)], gs.range[uz(g)]);
   }, 512);
-
   // 2. Counting sort of the entries by cell, in parallel: each worker counts the cells of its
   // own (contiguous, ascending) segment range, the offsets interleave the workers in order, so
   // every cell lists its segments in ascending order whatever the thread count.
   gs.oversize.clear();
   for (std::int32_t g = 0; g < G; ++g)
     if (gs.range[uz(g)][3] < gs.range[uz(g)][0]) gs.oversize.push_back(g);
-  auto for_cells = [&](const std::array<std::int32_t, 6>& r, auto&& f) {
-    for (std::int32_t z = r[2]; z <= r[5]; ++z)
-      for (std::int32_t y = r[1]; y <= r[4]; ++y) {
-        const std::int64_t row = (std::int64_t(z) * ny + y) * nx;
-        for (std::int32_t x = r[0]; x <= r[3]; ++x) f(row + x, x, y, z);
-      }
-  };
+  auto for_cells = [&](const std::array<std::int32_t, 6>& r, auto&& f) { for_cells_of(gs, r, f); };
   w.pool.run(G, [&](int worker, std::int64_t b, std::int64_t e) {
     auto& count = gs.worker_cursor[uz(worker)];
     std::fill(count.begin(), count.begin() + cells, 0);
@@ -126,10 +132,7 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
       gs.worker_cursor[uz(k)][uz(c)] = static_cast<std::int32_t>(total);
       total += n;
     }
-    if (total > std::numeric_limits<std::int32_t>::max()) {
-      broadphase_brute(m, w, out);  // beyond 2^31 entries: slow, but the same pairs
-      return;
-    }
+    if (total > std::numeric_limits<std::int32_t>::max()) return false;
   }
   gs.cell_begin[uz(cells)] = static_cast<std::int32_t>(total);
   gs.entries.resize(uz(total));
@@ -147,6 +150,19 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
       });
     }
   }, 512);
+  return true;
+}
+
+}  // namespace
+
+void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>& out) {
+  GridScratch& gs = w.grid;
+  const auto G = static_cast<std::int32_t>(m.segments);
+  if (!build(m, w)) {
+    broadphase_brute(m, w, out);  // beyond 2^31 entries: slow, but the same pairs
+    return;
+  }
+  auto for_cells = [&](const std::array<std::int32_t, 6>& r, auto&& f) { for_cells_of(gs, r, f); };
 
   // 3. Queries, pairs a < b, each from its owner cell. Segment a tests only segments above it,
   // so low segments cost more: chunks of segments are dealt to the workers in turn (balanced)
@@ -207,6 +223,68 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
     std::sort(out.begin(), out.end(),
               [](const SegmentPair& p, const SegmentPair& q) { return p.a != q.a ? p.a < q.a : p.b < q.b; });
   }
+}
+
+
+bool broadphase_grid_of(const Model& m, Scratch::Impl& w, const std::vector<std::int32_t>& queries,
+                        const std::vector<std::uint8_t>& is_query, std::vector<SegmentPair>& out) {
+  // The grid lists only the queries' boxes (few), and every segment walks its own cells in it:
+  // far cheaper than listing every box when few segments query.
+  out.clear();
+  GridScratch& gs = w.grid;
+  const auto G = static_cast<std::int32_t>(m.segments);
+  layout(m, w);
+  const std::int64_t cells = std::int64_t(gs.dims[0]) * gs.dims[1] * gs.dims[2];
+  for (auto& wb : w.workers) wb.flag = true;
+  w.pool.run(G, [&](int worker, std::int64_t b, std::int64_t e) {
+    bool ok = true;
+    for (auto g = b; g < e; ++g) ok = cell_range(gs, w.aabb[uz(g)], gs.range[uz(g)]) && ok;
+    w.workers[uz(worker)].flag = ok;
+  }, 512);
+  for (const auto& wb : w.workers)
+    if (!wb.flag) return false;  // an oversize or non-finite box
+  // Counting sort of the queries' entries by cell (queries ascending: each cell lists them in
+  // ascending order).
+  std::fill(gs.cell_begin.begin(), gs.cell_begin.begin() + cells + 1, 0);
+  for (const std::int32_t q : queries)
+    for_cells_of(gs, gs.range[uz(q)], [&](std::int64_t c, std::int32_t, std::int32_t, std::int32_t) { ++gs.cell_begin[uz(c) + 1]; });
+  for (std::int64_t c = 0; c < cells; ++c) gs.cell_begin[uz(c) + 1] += gs.cell_begin[uz(c)];
+  gs.entries.resize(uz(gs.cell_begin[uz(cells)]));
+  auto& cursor = gs.worker_cursor[0];
+  std::copy(gs.cell_begin.begin(), gs.cell_begin.begin() + cells, cursor.begin());
+  for (const std::int32_t q : queries) {
+    const auto& r = gs.range[uz(q)];
+    for_cells_of(gs, r, [&](std::int64_t c, std::int32_t, std::int32_t, std::int32_t) {
+      CellEntry& en = gs.entries[uz(cursor[uz(c)]++)];
+      en.box = w.aabb[uz(q)];
+      en.seg = q;
+      en.lo = {r[0], r[1], r[2]};
+    });
+  }
+  // Every segment against the listed queries, each pair from its owner cell; a pair of two
+  // queries from the lower one's walk.
+  for (auto& wb : w.workers) wb.pairs.clear();
+  w.pool.run(G, [&](int worker, std::int64_t b, std::int64_t e) {
+    auto& list = w.workers[uz(worker)].pairs;
+    for (auto cg = b; cg < e; ++cg) {
+      const auto c = static_cast<std::int32_t>(cg);
+      const auto& rc = gs.range[uz(c)];
+      const Aabb& C = w.aabb[uz(c)];
+      const bool c_query = is_query[uz(c)] != 0;
+      for_cells_of(gs, rc, [&](std::int64_t cell, std::int32_t x, std::int32_t y, std::int32_t z) {
+        for (auto i = gs.cell_begin[uz(cell)]; i < gs.cell_begin[uz(cell) + 1]; ++i) {
+          const CellEntry& en = gs.entries[uz(i)];
+          const std::int32_t q = en.seg;
+          if (q == c || (c_query && q < c)) continue;
+          const bool owner = (std::max(rc[0], en.lo[0]) == x) & (std::max(rc[1], en.lo[1]) == y) &
+                             (std::max(rc[2], en.lo[2]) == z);
+          if (owner & overlap(C, en.box) && !segments_adjacent(m, q, c)) list.push_back({std::min(q, c), std::max(q, c)});
+        }
+      });
+    }
+  }, 512);
+  for (const auto& wb : w.workers) out.insert(out.end(), wb.pairs.begin(), wb.pairs.end());
+  return true;
 }
 
 }  // namespace np::sim

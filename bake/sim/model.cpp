@@ -158,6 +158,12 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
     wb.tool_contacts.reserve(std::max<std::size_t>(G * uz(model.tools) / uz(pool.size()), 64));
   }
   pairs.reserve(kPairsPerSegment * G + 256);
+  cache.ref.resize(G);
+  cache.reach.assign(G, 0.0);
+  cache.refresh.assign(G, 0);
+  cache.refreshed.reserve(G);
+  cache.fresh.reserve(kPairsPerSegment * G + 256);
+  cache.merged.reserve(kPairsPerSegment * G + 256);
   stat_pairs.reserve(kPairsPerSegment * G + 256);
   oversize_pairs.reserve(256);
 }

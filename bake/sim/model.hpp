@@ -103,6 +103,8 @@ struct PhaseTimes {
                                                               "solve", "pan", "stats"};
   std::array<double, kCount> seconds{};  ///< s per phase, in kNames order
   std::int64_t broad_queries = 0;        ///< broad-phase queries run (at most one per substep)
+  std::int64_t refreshed = 0;            ///< segments those queries refreshed (impulse model: the
+                                         ///< rest kept their listed pairs)
   std::int64_t substeps = 0;             ///< substeps timed
   std::int64_t steps = 0;                ///< steps timed
   std::int64_t pairs = 0;                ///< candidate pairs, summed over the steps

@@ -75,19 +75,31 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, doubl
   // Contacts whose segments can travel more than a quarter segment against each other before
   // the next search have their closest points tracked (see impulse_positions).
   const double track_travel = 0.25 * (m.rest_length_m.empty() ? 0.0 : m.rest_length_m[0]) + 2.0 * reach_margin(m, dt_s);
+  // A pair cache whose references are all the current positions (pair_cache.cpp) keeps only
+  // the pairs within D + q_a + q_b, q = reach + skin.
+  const bool compact = w.cache.compact;
+  const double list_gap = D + 2.0 * pair_cache_skin(m);
   // Bounding spheres at the step's start, grown by the segments' reach.
   segment_spheres(m, st.x, w, [&](std::int64_t g, Eigen::Index) { return w.reach[uz(g)]; });
-  for (auto& wb : w.workers) wb.contacts.clear();
+  for (auto& wb : w.workers) wb.contacts.clear(), wb.pairs.clear();
   w.pool.run(static_cast<std::int64_t>(w.pairs.size()), [&](int worker, std::int64_t b, std::int64_t e) {
     auto& list = w.workers[uz(worker)].contacts;
+    auto& listed = w.workers[uz(worker)].pairs;
     for (auto k = b; k < e; ++k) {
       const SegmentPair pr = w.pairs[uz(k)];
-      if (spheres_apart(w, pr, D)) continue;
+      if (spheres_apart(w, pr, D)) {
+        if (compact && !spheres_apart(w, pr, list_gap)) listed.push_back(pr);
+        continue;
+      }
       const Eigen::Index ia = m.seg_mass[uz(pr.a)];
       const Eigen::Index ib = m.seg_mass[uz(pr.b)];
       double cs = 0.0, ct = 0.0, delta[3];
       const double d2 = closest_params(st.x, ia, ib, cs, ct, delta);
       const double reach = w.reach[uz(pr.a)] + w.reach[uz(pr.b)];
+      if (compact) {
+        const double lim = list_gap + reach;
+        if (d2 < lim * lim) listed.push_back(pr);
+      }
       const double keep = D + reach;
       if (d2 >= keep * keep) continue;
       const double dist = std::sqrt(d2);
@@ -112,6 +124,12 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, doubl
       list.push_back(c);
     }
   }, 512);
+  if (compact) {
+    // Workers ran ascending ranges of the pairs: concatenated in order, the list stays sorted.
+    w.pairs.clear();
+    for (const auto& wb : w.workers) w.pairs.insert(w.pairs.end(), wb.pairs.begin(), wb.pairs.end());
+    w.cache.compact = false;
+  }
   group_contacts(m, st, w);
 }
 

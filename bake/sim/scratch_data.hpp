@@ -93,6 +93,23 @@ struct GridScratch {
   std::int64_t max_cells = 0;                      ///< capacity of cell_begin - 1
 };
 
+/// The impulse model's candidate pairs, kept from query to query (pair_cache.cpp): a neighbour
+/// list with a skin, refreshed one segment at a time. Each segment has reference ends (where it
+/// was when last refreshed) and a reach q (its contact reach then, plus the skin); every pair not
+/// in the list has reference axes at least D + q_a + q_b apart.
+struct PairCache {
+  std::vector<std::array<double, 6>> ref;  ///< [G] m, the segment's two ends when refreshed
+  std::vector<double> reach;               ///< [G] m, q: contact reach when refreshed + skin
+  std::vector<std::uint8_t> refresh;       ///< [G] 1: refreshed by the current query
+  std::vector<std::int32_t> refreshed;     ///< the segments refreshed by it, ascending
+  std::vector<SegmentPair> fresh;          ///< their pairs
+  std::vector<SegmentPair> merged;         ///< the next list, before it swaps with Impl::pairs
+  bool valid = false;                      ///< the list and references describe the pile
+  /// Every segment was refreshed by the current query: the narrow phase drops the listed pairs
+  /// that are D + q_a + q_b apart (it computes their distances anyway).
+  bool compact = false;
+};
+
 /// Per-worker outputs, merged in worker order.
 struct WorkerBuffers {
   std::vector<SegmentPair> pairs;
@@ -138,6 +155,7 @@ struct Scratch::Impl {
   GridScratch grid;
   std::vector<WorkerBuffers> workers;  ///< [threads]
   std::vector<SegmentPair> pairs;      ///< candidate pairs, sorted
+  PairCache cache;                     ///< impulse model: the pairs kept between queries
   std::vector<double> reach;           ///< [G] m, contact reach of each segment (impulse model)
   std::vector<Contact> contacts;       ///< the noodle contacts being solved, by group, each
                                        ///< group in pair order

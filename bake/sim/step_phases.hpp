@@ -46,6 +46,14 @@ void compute_aabbs(const Model& model, const Eigen::Matrix3Xd& x, const Eigen::M
 void broadphase_brute(const Model& model, Scratch::Impl& w, std::vector<SegmentPair>& out);
 /// The same pairs as broadphase_brute, found with a uniform grid.
 void broadphase_grid(const Model& model, Scratch::Impl& w, std::vector<SegmentPair>& out);
+/// The pairs of boxes (w.aabb) that involve at least one of `queries` (segments flagged in
+/// `is_query`): every non-adjacent overlapping pair, once, as (lower, higher), in no set order.
+void broadphase_brute_of(const Model& model, Scratch::Impl& w, const std::vector<std::int32_t>& queries,
+                         const std::vector<std::uint8_t>& is_query, std::vector<SegmentPair>& out);
+/// The same pairs as broadphase_brute_of, found with a uniform grid over every box; false (and
+/// `out` not usable) when a box is too large or not finite for the grid.
+bool broadphase_grid_of(const Model& model, Scratch::Impl& w, const std::vector<std::int32_t>& queries,
+                        const std::vector<std::uint8_t>& is_query, std::vector<SegmentPair>& out);
 /// Keeps the pairs of `pairs` whose axes at `x` are within the sum of the two segments' box
 /// growths (w.grow): the exact-distance version of the box test, in the same order.
 void midphase(const Model& model, Scratch::Impl& w, std::vector<SegmentPair>& pairs, const Eigen::Matrix3Xd& x);
@@ -56,8 +64,11 @@ inline double reach_margin(const Model& model, double dt_s) {
 }
 /// Impulse model: the contact reach of every segment over the next `dt_s` (w.reach: how far
 /// its faster mass travels in dt_s at its current speed, plus gravity's share and D/20), and
-/// w.pairs: every pair whose axes can come within D + reach_a + reach_b.
+/// w.pairs: a sorted list holding every pair whose axes are within D + reach_a + reach_b, kept
+/// from the previous query and refreshed for the segments that moved too far (pair_cache.cpp).
 void find_candidate_pairs(const Model& model, const State& state, Scratch::Impl& w, double dt_s);
+/// The pair cache's skin, m: how much farther than its reach a segment's pairs are listed.
+double pair_cache_skin(const Model& model);
 /// Dispatches on the model's broad phase.
 void find_pairs(const Model& model, Scratch::Impl& w, std::vector<SegmentPair>& out);
 

@@ -107,6 +107,9 @@ int main(int argc, char** argv) {
                        pt.seconds[k], pt.seconds[k] / wall);
         std::fprintf(stderr, "phase,%s,%d,broad_queries_per_substep,%.3f,\n", sc.name, threads,
                      double(pt.broad_queries) / double(std::max<std::int64_t>(pt.substeps, 1)));
+        std::fprintf(stderr, "phase,%s,%d,refreshed_share_per_query,%.4f,\n", sc.name, threads,
+                     double(pt.refreshed) / (double(std::max<std::int64_t>(pt.broad_queries, 1)) *
+                                             double(np::sim::mass_count(*model) - static_cast<int>(sc.spec.noodles.count))));
         const double steps = double(std::max<std::int64_t>(pt.steps, 1));
         std::fprintf(stderr, "phase,%s,%d,pairs_per_step,%.0f,\nphase,%s,%d,contacts_per_step,%.0f,\n", sc.name,
                      threads, double(pt.pairs) / steps, sc.name, threads, double(pt.contacts) / steps);

@@ -6,6 +6,7 @@ np_add_test(np_sim_tests
     contact_test.cpp
     pan_test.cpp
     broadphase_test.cpp
+    pair_cache_test.cpp
     step_test.cpp
     integrator_test.cpp
     placement_test.cpp

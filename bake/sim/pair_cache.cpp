@@ -1,0 +1,163 @@
+// The impulse model's candidate pairs, kept from query to query: a neighbour ("Verlet") list
+// with a skin, refreshed one segment at a time instead of re-queried for the whole pile.
+//
+// Every segment g has reference ends X_g (where it was when last refreshed) and a reach
+// q_g = (its contact reach then) + skin. The invariant: every pair missing from the list has
+// reference axes at least D + q_a + q_b apart. The distance of two segments changes by at most
+// how far their ends move (each axis point is a convex combination of its ends), so while
+//     disp_g + r_g <= q_g   for every g      (disp_g: the farther end's distance from X_g,
+//                                              r_g: the reach this query needs)
+// a missing pair is still at least D + r_a + r_b apart: it cannot be a contact, and the list
+// holds every pair contact_candidates would keep from a full query. A segment that breaks the
+// condition is refreshed (X_g = its ends now, q_g = r_g + skin): its pairs are dropped and found
+// again against every segment's reference box. References of different segments may be from
+// different queries; the bound above holds for each pair all the same.
+//
+// The list is a superset of the contacts, and the narrow phase keeps exactly the pairs within
+// D + r_a + r_b, in pair order: the contacts, and so the trajectories, are bit-identical to
+// querying the whole pile every time, whatever the list holds and whatever the thread count.
+#include <algorithm>
+#include <cmath>
+
+#include "bake/sim/segment_distance.hpp"
+#include "bake/sim/step_phases.hpp"
+
+namespace np::sim {
+namespace {
+
+// A segment is refreshed 1 nm before its bound is reached: far above the rounding of the
+// distances compared, far below any length the contact resolves.
+constexpr double kSlack = 1e-9;
+
+// More than this share of segments to refresh: the whole pile is queried (one grid query, and
+// the narrow phase compacts the list) instead of refreshing them one by one and merging.
+constexpr std::int64_t kFullShareDen = 2;
+
+inline void ref_box(Aabb& box, const std::array<double, 6>& r, double grow) {
+  for (int k = 0; k < 3; ++k) {
+    box.lo[uz(k)] = std::min(r[uz(k)], r[uz(k) + 3]) - grow;
+    box.hi[uz(k)] = std::max(r[uz(k)], r[uz(k) + 3]) + grow;
+  }
+}
+
+inline double half_length(const double* r) {
+  const double dx = r[3] - r[0], dy = r[4] - r[1], dz = r[5] - r[2];
+  return 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+// Pair order (a, then b) as one integer comparison.
+inline std::uint64_t pair_key(const SegmentPair& p) {
+  return static_cast<std::uint64_t>(static_cast<std::uint32_t>(p.a)) << 32 | static_cast<std::uint32_t>(p.b);
+}
+inline bool pair_less(const SegmentPair& p, const SegmentPair& q) { return pair_key(p) < pair_key(q); }
+
+}  // namespace
+
+double pair_cache_skin(const Model& m) { return 0.125 * m.contact_distance_m; }
+
+void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, double dt) {
+  const double D = m.contact_distance_m;
+  const double base = reach_margin(m, dt);
+  const double skin = pair_cache_skin(m);
+  PairCache& pc = w.cache;
+  const auto G = static_cast<std::int64_t>(m.segments);
+  // 1. Every segment's reach for this query, and which segments break their bound.
+  for (auto& wb : w.workers) wb.count = 0;
+  w.pool.run(G, [&](int worker, std::int64_t b, std::int64_t e) {
+    std::int64_t n = 0;
+    for (auto g = b; g < e; ++g) {
+      const Eigen::Index i = m.seg_mass[uz(g)];
+      const double speed = std::sqrt(std::max(st.v.col(i).squaredNorm(), st.v.col(i + 1).squaredNorm()));
+      const double reach = speed * dt + base;
+      w.reach[uz(g)] = reach;
+      bool refresh = !pc.valid;
+      if (!refresh) {
+        const auto& r = pc.ref[uz(g)];
+        const Eigen::Vector3d d0 = st.x.col(i) - Eigen::Vector3d(r[0], r[1], r[2]);
+        const Eigen::Vector3d d1 = st.x.col(i + 1) - Eigen::Vector3d(r[3], r[4], r[5]);
+        // disp + reach + slack <= q, squared; NaN refreshes too.
+        const double room = pc.reach[uz(g)] - reach - kSlack;
+        refresh = !(room >= 0.0 && std::max(d0.squaredNorm(), d1.squaredNorm()) <= room * room);
+      }
+      pc.refresh[uz(g)] = refresh ? 1 : 0;
+      n += refresh ? 1 : 0;
+    }
+    w.workers[uz(worker)].count += n;
+  }, 512);
+  std::int64_t refreshing = 0;
+  for (const auto& wb : w.workers) refreshing += wb.count;
+  bool full = !pc.valid || refreshing * kFullShareDen > G;
+
+  // 2. Refresh: references and reaches, then every segment's reference box.
+  auto refresh_all = [&](bool all) {
+    w.pool.run(G, [&](int, std::int64_t b, std::int64_t e) {
+      for (auto g = b; g < e; ++g) {
+        if (all) pc.refresh[uz(g)] = 1;
+        if (pc.refresh[uz(g)] != 0) {
+          const Eigen::Index i = m.seg_mass[uz(g)];
+          pc.ref[uz(g)] = {st.x(0, i), st.x(1, i), st.x(2, i), st.x(0, i + 1), st.x(1, i + 1), st.x(2, i + 1)};
+          pc.reach[uz(g)] = w.reach[uz(g)] + skin;
+        }
+        ref_box(w.aabb[uz(g)], pc.ref[uz(g)], 0.5 * D + pc.reach[uz(g)]);
+      }
+    }, 512);
+  };
+  refresh_all(full);
+  if (w.profiling) w.times.refreshed += full ? G : refreshing;
+
+  if (!full) {
+    pc.refreshed.clear();
+    for (std::int32_t g = 0; g < G; ++g)
+      if (pc.refresh[uz(g)] != 0) pc.refreshed.push_back(g);
+    if (m.spec.contact.broadphase == Broadphase::kBrute) {
+      broadphase_brute_of(m, w, pc.refreshed, pc.refresh, pc.fresh);
+    } else if (!broadphase_grid_of(m, w, pc.refreshed, pc.refresh, pc.fresh)) {
+      full = true;  // an oversize box or an overfull grid: query everything
+      if (w.profiling) w.times.refreshed += G - refreshing;
+      refresh_all(true);
+    }
+  }
+  if (full) {
+    // Every reference is the current position: the narrow phase, computing each pair's
+    // distance anyway, drops those D + q_a + q_b apart.
+    find_pairs(m, w, w.pairs);
+    pc.valid = true;
+    pc.compact = true;
+    return;
+  }
+  // 3. The refreshed segments' pairs within D + q_a + q_b at their references (the box test is
+  // looser), merged into the kept pairs of the others, in pair order.
+  auto& fresh = pc.fresh;
+  fresh.erase(std::remove_if(fresh.begin(), fresh.end(),
+                             [&](const SegmentPair& p) {
+                               const double* ra = pc.ref[uz(p.a)].data();
+                               const double* rb = pc.ref[uz(p.b)].data();
+                               const double lim = D + pc.reach[uz(p.a)] + pc.reach[uz(p.b)];
+                               // Bounding spheres first: most box pairs beyond lim go here.
+                               const double reach = half_length(ra) + half_length(rb) + lim;
+                               double c2 = 0.0;
+                               for (int k = 0; k < 3; ++k) {
+                                 const double dc = 0.5 * (ra[k] + ra[k + 3] - rb[k] - rb[k + 3]);
+                                 c2 += dc * dc;
+                               }
+                               if (c2 >= reach * reach) return true;
+                               double s = 0.0, t = 0.0, delta[3];
+                               const double d2 = closest_params(ra, ra + 3, rb, rb + 3, s, t, delta);
+                               return !(d2 < lim * lim);
+                             }),
+              fresh.end());
+  std::sort(fresh.begin(), fresh.end(), pair_less);
+  pc.merged.clear();
+  auto kept = w.pairs.begin();
+  for (const SegmentPair& f : fresh) {
+    for (; kept != w.pairs.end() && pair_less(*kept, f); ++kept)
+      if ((pc.refresh[uz(kept->a)] | pc.refresh[uz(kept->b)]) == 0) pc.merged.push_back(*kept);
+    pc.merged.push_back(f);
+  }
+  for (; kept != w.pairs.end(); ++kept)
+    if ((pc.refresh[uz(kept->a)] | pc.refresh[uz(kept->b)]) == 0) pc.merged.push_back(*kept);
+  w.pairs.swap(pc.merged);
+  pc.compact = false;
+}
+
+}  // namespace np::sim
