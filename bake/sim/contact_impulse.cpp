@@ -108,7 +108,7 @@ void for_each_contact(Scratch::Impl& w, bool active_only, F&& f) {
         const int g = first + static_cast<int>(j) * stride;
         const std::int64_t begin = w.contact_group[uz(g)];
         if (active_only) {
-          for (std::int64_t i = 0; i < w.active_count[uz(g)]; ++i) f(worker, g, w.active[uz(begin + i)]);
+          for (std::int64_t i = 0; i < w.active_count[uz(g)].n; ++i) f(worker, g, w.active[uz(begin + i)]);
         } else {
           for (auto k = begin; k < w.contact_group[uz(g) + 1]; ++k) f(worker, g, k);
         }
@@ -274,7 +274,7 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
     if (C >= 0.0) return;
     if (!c.active) {
       c.active = true;
-      w.active[uz(w.contact_group[uz(g)] + w.active_count[uz(g)]++)] = k;
+      w.active[uz(w.contact_group[uz(g)] + w.active_count[uz(g)].n++)] = k;
       // The approach speed before any response of this substep (velocities change only later).
       c.vn_pre = n.dot(lerp(st.v, ia, c.s) - lerp(st.v, ib, c.t));
       c.pinned = pins(m, st, w, ia, ib, n);
@@ -289,7 +289,7 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
   };
   tools_pass(true);
   for (auto& wb : w.workers) wb.count = 0;
-  w.active_count.fill(0);
+  w.active_count.fill({});
   for_each_contact(w, false, [&](int worker, int g, std::int64_t k) { solve(worker, g, k, true); });
   // Later passes: in a pile one pass leaves a noodle squeezed between two others (or a tool)
   // pushed back in by the second correction (stacks converge slowly under Gauss-Seidel). While

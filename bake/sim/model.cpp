@@ -164,6 +164,7 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   cache.refreshed.reserve(G);
   cache.fresh.reserve(kPairsPerSegment * G + 256);
   cache.merged.reserve(kPairsPerSegment * G + 256);
+  cache.runs.reserve(uz(pool.size()) + 1);
   stat_pairs.reserve(kPairsPerSegment * G + 256);
   oversize_pairs.reserve(256);
 }

@@ -78,7 +78,7 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, doubl
   // A pair cache whose references are all the current positions (pair_cache.cpp) keeps only
   // the pairs within D + q_a + q_b, q = reach + skin.
   const bool compact = w.cache.compact;
-  const double list_gap = D + 2.0 * pair_cache_skin(m);
+  const double list_gap = D + 2.0 * w.cache.skin;
   // Bounding spheres at the step's start, grown by the segments' reach.
   segment_spheres(m, st.x, w, [&](std::int64_t g, Eigen::Index) { return w.reach[uz(g)]; });
   for (auto& wb : w.workers) wb.contacts.clear(), wb.pairs.clear();

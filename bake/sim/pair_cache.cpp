@@ -18,6 +18,7 @@
 // querying the whole pile every time, whatever the list holds and whatever the thread count.
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "bake/sim/segment_distance.hpp"
 #include "bake/sim/step_phases.hpp"
@@ -55,10 +56,9 @@ inline bool pair_less(const SegmentPair& p, const SegmentPair& q) { return pair_
 
 double pair_cache_skin(const Model& m) { return 0.125 * m.contact_distance_m; }
 
-void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, double dt) {
+void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, double dt, double skin) {
   const double D = m.contact_distance_m;
   const double base = reach_margin(m, dt);
-  const double skin = pair_cache_skin(m);
   PairCache& pc = w.cache;
   const auto G = static_cast<std::int64_t>(m.segments);
   // 1. Every segment's reach for this query, and which segments break their bound.
@@ -123,30 +123,57 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
     find_pairs(m, w, w.pairs);
     pc.valid = true;
     pc.compact = true;
+    pc.skin = skin;
     return;
   }
   // 3. The refreshed segments' pairs within D + q_a + q_b at their references (the box test is
   // looser), merged into the kept pairs of the others, in pair order.
   auto& fresh = pc.fresh;
-  fresh.erase(std::remove_if(fresh.begin(), fresh.end(),
-                             [&](const SegmentPair& p) {
-                               const double* ra = pc.ref[uz(p.a)].data();
-                               const double* rb = pc.ref[uz(p.b)].data();
-                               const double lim = D + pc.reach[uz(p.a)] + pc.reach[uz(p.b)];
-                               // Bounding spheres first: most box pairs beyond lim go here.
-                               const double reach = half_length(ra) + half_length(rb) + lim;
-                               double c2 = 0.0;
-                               for (int k = 0; k < 3; ++k) {
-                                 const double dc = 0.5 * (ra[k] + ra[k + 3] - rb[k] - rb[k + 3]);
-                                 c2 += dc * dc;
-                               }
-                               if (c2 >= reach * reach) return true;
-                               double s = 0.0, t = 0.0, delta[3];
-                               const double d2 = closest_params(ra, ra + 3, rb, rb + 3, s, t, delta);
-                               return !(d2 < lim * lim);
-                             }),
-              fresh.end());
-  std::sort(fresh.begin(), fresh.end(), pair_less);
+  for (auto& wb : w.workers) wb.pairs.clear();
+  w.pool.run(static_cast<std::int64_t>(fresh.size()), [&](int worker, std::int64_t b, std::int64_t e) {
+    auto& list = w.workers[uz(worker)].pairs;
+    for (auto k = b; k < e; ++k) {
+      const SegmentPair p = fresh[uz(k)];
+      const double* ra = pc.ref[uz(p.a)].data();
+      const double* rb = pc.ref[uz(p.b)].data();
+      const double lim = D + pc.reach[uz(p.a)] + pc.reach[uz(p.b)];
+      // Bounding spheres first: most box pairs beyond lim go here.
+      const double reach = half_length(ra) + half_length(rb) + lim;
+      double c2 = 0.0;
+      for (int j = 0; j < 3; ++j) {
+        const double dc = 0.5 * (ra[j] + ra[j + 3] - rb[j] - rb[j + 3]);
+        c2 += dc * dc;
+      }
+      if (c2 >= reach * reach) continue;
+      double s = 0.0, t = 0.0, delta[3];
+      if (closest_params(ra, ra + 3, rb, rb + 3, s, t, delta) < lim * lim) list.push_back(p);
+    }
+    std::sort(list.begin(), list.end(), pair_less);
+  }, 256);
+  // The workers' sorted runs, merged pairwise into pair order.
+  fresh.clear();
+  auto& runs = pc.runs;
+  runs.clear();
+  runs.push_back(0);
+  for (const auto& wb : w.workers) {
+    if (wb.pairs.empty()) continue;
+    fresh.insert(fresh.end(), wb.pairs.begin(), wb.pairs.end());
+    runs.push_back(fresh.size());
+  }
+  while (runs.size() > 2) {
+    pc.merged.clear();
+    std::size_t out = 1;
+    for (std::size_t r = 0; r + 1 < runs.size(); r += 2) {
+      const auto b = fresh.begin();
+      if (r + 2 < runs.size())
+        std::merge(b + runs[r], b + runs[r + 1], b + runs[r + 1], b + runs[r + 2], std::back_inserter(pc.merged), pair_less);
+      else
+        pc.merged.insert(pc.merged.end(), b + runs[r], b + runs[r + 1]);
+      runs[out++] = pc.merged.size();
+    }
+    runs.resize(out);
+    fresh.swap(pc.merged);
+  }
   pc.merged.clear();
   auto kept = w.pairs.begin();
   for (const SegmentPair& f : fresh) {

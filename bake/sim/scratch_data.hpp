@@ -104,10 +104,12 @@ struct PairCache {
   std::vector<std::int32_t> refreshed;     ///< the segments refreshed by it, ascending
   std::vector<SegmentPair> fresh;          ///< their pairs
   std::vector<SegmentPair> merged;         ///< the next list, before it swaps with Impl::pairs
+  std::vector<std::size_t> runs;           ///< bounds of the sorted runs in `fresh`
   bool valid = false;                      ///< the list and references describe the pile
   /// Every segment was refreshed by the current query: the narrow phase drops the listed pairs
   /// that are D + q_a + q_b apart (it computes their distances anyway).
   bool compact = false;
+  double skin = 0.0;                       ///< m, the skin of the last full query
 };
 
 /// Per-worker outputs, merged in worker order.
@@ -162,7 +164,11 @@ struct Scratch::Impl {
   std::array<std::int64_t, kContactGroups + 1> contact_group{};  ///< first contact of each group
   std::vector<std::int64_t> active;    ///< per group, from its first contact: the contacts the
                                        ///< first position pass of this substep acted on
-  std::array<std::int64_t, kContactGroups> active_count{};  ///< how many, per group
+  /// How many, per group; one cache line each: the groups' workers count at the same time.
+  struct alignas(64) GroupCount {
+    std::int64_t n = 0;
+  };
+  std::array<GroupCount, kContactGroups> active_count{};
   std::vector<SegmentPair> stat_pairs; ///< the interpenetration statistic's pairs
   std::vector<SegmentPair> oversize_pairs;
   std::int32_t last_contacts = 0;      ///< most contacts resolved in one substep of this step

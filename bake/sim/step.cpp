@@ -108,7 +108,7 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
     const double horizon_s = every_substep ? m.h_s : m.dt_s;
     for (int k = 0; k < m.substeps; ++k) {
       if (k == 0 || every_substep) {
-        find_candidate_pairs(m, st, w, horizon_s);
+        find_candidate_pairs(m, st, w, horizon_s, every_substep ? 0.0 : pair_cache_skin(m));
         if (w.profiling) ++w.times.broad_queries;
         clock.mark(kBroad);
         contact_candidates(m, st, w, horizon_s);  // closest points of the candidate pairs

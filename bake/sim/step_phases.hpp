@@ -66,8 +66,11 @@ inline double reach_margin(const Model& model, double dt_s) {
 /// its faster mass travels in dt_s at its current speed, plus gravity's share and D/20), and
 /// w.pairs: a sorted list holding every pair whose axes are within D + reach_a + reach_b, kept
 /// from the previous query and refreshed for the segments that moved too far (pair_cache.cpp).
-void find_candidate_pairs(const Model& model, const State& state, Scratch::Impl& w, double dt_s);
-/// The pair cache's skin, m: how much farther than its reach a segment's pairs are listed.
+/// A refreshed segment lists its pairs up to `skin_m` farther than its reach (0: none kept
+/// beyond what this query needs, for a pile that is queried again every substep anyway).
+void find_candidate_pairs(const Model& model, const State& state, Scratch::Impl& w, double dt_s, double skin_m);
+/// The pair cache's skin for a pile at rest or stirred, m (D/8; measured on 200 x 24 against
+/// D/16 and D/4: the sum of broad and narrow phase was 2-4 % lower).
 double pair_cache_skin(const Model& model);
 /// Dispatches on the model's broad phase.
 void find_pairs(const Model& model, Scratch::Impl& w, std::vector<SegmentPair>& out);

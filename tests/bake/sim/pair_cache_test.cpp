@@ -48,7 +48,7 @@ TEST_CASE("the pair cache lists every pair within reach, step after step", "[pai
         for (int k = m->strand_offsets[3]; k < m->strand_offsets[4]; ++k) st.x(0, k) += 0.03;
       }
       // The query the next step starts with.
-      find_candidate_pairs(*m, st, w, m->dt_s);
+      find_candidate_pairs(*m, st, w, m->dt_s, pair_cache_skin(*m));
       ++queries;
       partial += w.cache.compact ? 0 : 1;
       INFO("broad phase " << int(bp) << ", step " << n);
