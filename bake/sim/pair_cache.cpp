@@ -123,7 +123,6 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
     find_pairs(m, w, w.pairs);
     pc.valid = true;
     pc.compact = true;
-    pc.skin = skin;
     return;
   }
   // 3. The refreshed segments' pairs within D + q_a + q_b at their references (the box test is
@@ -174,15 +173,55 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
     runs.resize(out);
     fresh.swap(pc.merged);
   }
-  pc.merged.clear();
-  auto kept = w.pairs.begin();
-  for (const SegmentPair& f : fresh) {
-    for (; kept != w.pairs.end() && pair_less(*kept, f); ++kept)
-      if ((pc.refresh[uz(kept->a)] | pc.refresh[uz(kept->b)]) == 0) pc.merged.push_back(*kept);
-    pc.merged.push_back(f);
+  // In parallel: each worker merges the pairs whose first segment lies in its share of the
+  // segments, at offsets counted first (so the result is one list in pair order).
+  const int T = w.pool.size();
+  const auto& old = w.pairs;
+  auto split = [&](const std::vector<SegmentPair>& list, int k) {
+    const SegmentPair at{static_cast<std::int32_t>(w.pool.range_begin(G, k)), 0};
+    return static_cast<std::size_t>(std::lower_bound(list.begin(), list.end(), at, pair_less) - list.begin());
+  };
+  auto keep = [&](const SegmentPair& p) { return (pc.refresh[uz(p.a)] | pc.refresh[uz(p.b)]) == 0; };
+  constexpr std::int64_t kMinPerWorker = std::int64_t{1} << 14;
+  const bool parallel = w.pool.workers_for(static_cast<std::int64_t>(old.size()), kMinPerWorker) > 1;
+  const int parts = parallel ? T : 1;
+  auto part = [&](int k, std::size_t& ob, std::size_t& oe, std::size_t& fb, std::size_t& fe) {
+    ob = k == 0 ? 0 : split(old, k);
+    oe = k + 1 == parts ? old.size() : split(old, k + 1);
+    fb = k == 0 ? 0 : split(fresh, k);
+    fe = k + 1 == parts ? fresh.size() : split(fresh, k + 1);
+  };
+  w.pool.run(parts, [&](int, std::int64_t b, std::int64_t e) {
+    for (auto k = b; k < e; ++k) {
+      std::size_t ob, oe, fb, fe;
+      part(static_cast<int>(k), ob, oe, fb, fe);
+      std::int64_t n = static_cast<std::int64_t>(fe - fb);
+      for (std::size_t i = ob; i < oe; ++i) n += keep(old[i]) ? 1 : 0;
+      w.workers[uz(k)].count = n;
+    }
+  }, 1);
+  std::int64_t total = 0;
+  for (int k = 0; k < parts; ++k) {
+    const std::int64_t n = w.workers[uz(k)].count;
+    w.workers[uz(k)].count = total;
+    total += n;
   }
-  for (; kept != w.pairs.end(); ++kept)
-    if ((pc.refresh[uz(kept->a)] | pc.refresh[uz(kept->b)]) == 0) pc.merged.push_back(*kept);
+  pc.merged.resize(uz(total));
+  w.pool.run(parts, [&](int, std::int64_t b, std::int64_t e) {
+    for (auto k = b; k < e; ++k) {
+      std::size_t ob, oe, fb, fe;
+      part(static_cast<int>(k), ob, oe, fb, fe);
+      SegmentPair* out = pc.merged.data() + w.workers[uz(k)].count;
+      std::size_t i = ob;
+      for (std::size_t f = fb; f < fe; ++f) {
+        for (; i < oe && pair_less(old[i], fresh[f]); ++i)
+          if (keep(old[i])) *out++ = old[i];
+        *out++ = fresh[f];
+      }
+      for (; i < oe; ++i)
+        if (keep(old[i])) *out++ = old[i];
+    }
+  }, 1);
   w.pairs.swap(pc.merged);
   pc.compact = false;
 }

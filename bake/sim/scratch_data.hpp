@@ -109,7 +109,6 @@ struct PairCache {
   /// Every segment was refreshed by the current query: the narrow phase drops the listed pairs
   /// that are D + q_a + q_b apart (it computes their distances anyway).
   bool compact = false;
-  double skin = 0.0;                       ///< m, the skin of the last full query
 };
 
 /// Per-worker outputs, merged in worker order.
