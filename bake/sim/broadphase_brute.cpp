@@ -24,7 +24,6 @@ void broadphase_brute(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>
   for (auto& wb : w.workers) out.insert(out.end(), wb.pairs.begin(), wb.pairs.end());
 }
 
-
 void broadphase_brute_of(const Model& m, Scratch::Impl& w, const std::vector<std::int32_t>& queries,
                          const std::vector<std::uint8_t>& is_query, std::vector<SegmentPair>& out) {
   const auto G = static_cast<std::int32_t>(m.segments);

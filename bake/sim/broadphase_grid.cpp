@@ -4,7 +4,9 @@
 // pair is reported once, from the cell holding the lower corner of the two boxes' intersection
 // (the per-axis maximum of their lower cells: the cell map is monotone, clamping included), after
 // an exact box test. Segments whose box is non-finite or spans more than kMaxSpan cells on an
-// axis go to an "oversize" list tested against all segments.
+// axis go to an "oversize" list tested against all segments. broadphase_grid_of answers for a
+// few segments only (the pair cache's refreshes): the grid then lists just their boxes, and
+// every segment walks its own cells in it.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -112,14 +114,13 @@ bool build(const Model& m, Scratch::Impl& w) {
   gs.oversize.clear();
   for (std::int32_t g = 0; g < G; ++g)
     if (gs.range[uz(g)][3] < gs.range[uz(g)][0]) gs.oversize.push_back(g);
-  auto for_cells = [&](const std::array<std::int32_t, 6>& r, auto&& f) { for_cells_of(gs, r, f); };
   w.pool.run(G, [&](int worker, std::int64_t b, std::int64_t e) {
     auto& count = gs.worker_cursor[uz(worker)];
     std::fill(count.begin(), count.begin() + cells, 0);
     for (auto g = b; g < e; ++g) {
       const auto& r = gs.range[uz(g)];
       if (r[3] < r[0]) continue;
-      for_cells(r, [&](std::int64_t c, std::int32_t, std::int32_t, std::int32_t) { ++count[uz(c)]; });
+      for_cells_of(gs, r, [&](std::int64_t c, std::int32_t, std::int32_t, std::int32_t) { ++count[uz(c)]; });
     }
   }, 512);
   // Which workers ran: below the pool's threshold worker 0 alone had everything.
@@ -142,7 +143,7 @@ bool build(const Model& m, Scratch::Impl& w) {
       const auto& r = gs.range[uz(g)];
       if (r[3] < r[0]) continue;
       const Aabb& box = w.aabb[uz(g)];
-      for_cells(r, [&](std::int64_t c, std::int32_t, std::int32_t, std::int32_t) {
+      for_cells_of(gs, r, [&](std::int64_t c, std::int32_t, std::int32_t, std::int32_t) {
         CellEntry& en = gs.entries[uz(cursor[uz(c)]++)];
         en.box = box;
         en.seg = static_cast<std::int32_t>(g);
@@ -162,7 +163,6 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
     broadphase_brute(m, w, out);  // beyond 2^31 entries: slow, but the same pairs
     return;
   }
-  auto for_cells = [&](const std::array<std::int32_t, 6>& r, auto&& f) { for_cells_of(gs, r, f); };
 
   // 3. Queries, pairs a < b, each from its owner cell. Segment a tests only segments above it,
   // so low segments cost more: chunks of segments are dealt to the workers in turn (balanced)
@@ -180,7 +180,7 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
       if (ra[3] < ra[0]) continue;
       const Aabb& A = w.aabb[uz(a)];
       const std::size_t first = list.size();
-      for_cells(ra, [&](std::int64_t cell, std::int32_t x, std::int32_t y, std::int32_t z) {
+      for_cells_of(gs, ra, [&](std::int64_t cell, std::int32_t x, std::int32_t y, std::int32_t z) {
         // A cell lists its segments in ascending order: walk from the end down to a.
         for (auto i = gs.cell_begin[uz(cell) + 1] - 1; i >= gs.cell_begin[uz(cell)]; --i) {
           const CellEntry& en = gs.entries[uz(i)];
@@ -224,7 +224,6 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
               [](const SegmentPair& p, const SegmentPair& q) { return p.a != q.a ? p.a < q.a : p.b < q.b; });
   }
 }
-
 
 bool broadphase_grid_of(const Model& m, Scratch::Impl& w, const std::vector<std::int32_t>& queries,
                         const std::vector<std::uint8_t>& is_query, std::vector<SegmentPair>& out) {

@@ -102,9 +102,11 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
     // Impulse model: contacts are found once per step, at its start, for every pair that can
     // come within D this step (a speculative reach from the current speeds), and every substep
     // solves them with their points and normals fixed (Mueller et al. 2020 find contacts once
-    // per step too). While more than 1/kFallingShare of the masses move faster than D per step
-    // (a pile falling in) the contacts are found every substep instead; while any does, every
-    // contact gets four position passes.
+    // per step too). The candidate pairs they come from are kept between steps and refreshed
+    // only for the segments that moved too far (pair_cache.cpp). While more than
+    // 1/kFallingShare of the masses move faster than D per step (a pile falling in) the contacts
+    // are found every substep instead, with no skin; while any does, every contact gets four
+    // position passes.
     const double horizon_s = every_substep ? m.h_s : m.dt_s;
     for (int k = 0; k < m.substeps; ++k) {
       if (k == 0 || every_substep) {
