@@ -11,12 +11,8 @@ void broadphase_brute(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>
     auto& list = w.workers[uz(worker)].pairs;
     for (auto a = static_cast<std::int32_t>(b); a < e; ++a) {
       const Aabb& A = w.aabb[uz(a)];
-      for (std::int32_t c = a + 1; c < G; ++c) {
-        const Aabb& B = w.aabb[uz(c)];
-        const bool overlap = A.lo[0] <= B.hi[0] && B.lo[0] <= A.hi[0] && A.lo[1] <= B.hi[1] &&
-                             B.lo[1] <= A.hi[1] && A.lo[2] <= B.hi[2] && B.lo[2] <= A.hi[2];
-        if (overlap && !segments_adjacent(m, a, c)) list.push_back({a, c});
-      }
+      for (std::int32_t c = a + 1; c < G; ++c)
+        if (boxes_overlap(A, w.aabb[uz(c)]) && !segments_adjacent(m, a, c)) list.push_back({a, c});
     }
   }, 64);
   // Workers own ascending ranges of a, so concatenating in worker order keeps (a, b) sorted.
@@ -35,10 +31,7 @@ void broadphase_brute_of(const Model& m, Scratch::Impl& w, const std::vector<std
       const Aabb& A = w.aabb[uz(q)];
       for (std::int32_t c = 0; c < G; ++c) {
         if (c == q || (is_query[uz(c)] != 0 && c < q)) continue;
-        const Aabb& B = w.aabb[uz(c)];
-        const bool overlap = A.lo[0] <= B.hi[0] && B.lo[0] <= A.hi[0] && A.lo[1] <= B.hi[1] &&
-                             B.lo[1] <= A.hi[1] && A.lo[2] <= B.hi[2] && B.lo[2] <= A.hi[2];
-        if (overlap && !segments_adjacent(m, q, c)) list.push_back({std::min(q, c), std::max(q, c)});
+        if (boxes_overlap(A, w.aabb[uz(c)]) && !segments_adjacent(m, q, c)) list.push_back({std::min(q, c), std::max(q, c)});
       }
     }
   }, 4);

@@ -18,12 +18,6 @@ namespace {
 
 constexpr int kMaxSpan = 8;
 
-// Branch-free: the outcome is unpredictable, and mispredictions dominated the query.
-inline bool overlap(const Aabb& A, const Aabb& B) {
-  return static_cast<bool>((A.lo[0] <= B.hi[0]) & (B.lo[0] <= A.hi[0]) & (A.lo[1] <= B.hi[1]) &
-                           (B.lo[1] <= A.hi[1]) & (A.lo[2] <= B.hi[2]) & (B.lo[2] <= A.hi[2]));
-}
-
 inline bool finite_box(const Aabb& b) {
   bool ok = true;
   for (int k = 0; k < 3; ++k) ok = ok && std::isfinite(b.lo[uz(k)]) && std::isfinite(b.hi[uz(k)]);
@@ -187,7 +181,7 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
           if (en.seg <= a) break;
           const bool owner = (std::max(ra[0], en.lo[0]) == x) & (std::max(ra[1], en.lo[1]) == y) &
                              (std::max(ra[2], en.lo[2]) == z);
-          if (owner & overlap(A, en.box) && !segments_adjacent(m, a, en.seg)) list.push_back({a, en.seg});
+          if (owner & boxes_overlap(A, en.box) && !segments_adjacent(m, a, en.seg)) list.push_back({a, en.seg});
         }
       });
       // Few pairs per segment: insertion sort by b.
@@ -215,13 +209,12 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
         if (c == o) continue;
         const bool c_over = gs.range[uz(c)][3] < gs.range[uz(c)][0];
         if (c_over && c < o) continue;  // reported from c's turn
-        if (overlap(A, w.aabb[uz(c)]) && !segments_adjacent(m, o, c))
+        if (boxes_overlap(A, w.aabb[uz(c)]) && !segments_adjacent(m, o, c))
           w.oversize_pairs.push_back({std::min(o, c), std::max(o, c)});
       }
     }
     out.insert(out.end(), w.oversize_pairs.begin(), w.oversize_pairs.end());
-    std::sort(out.begin(), out.end(),
-              [](const SegmentPair& p, const SegmentPair& q) { return p.a != q.a ? p.a < q.a : p.b < q.b; });
+    std::sort(out.begin(), out.end());
   }
 }
 
@@ -277,7 +270,7 @@ bool broadphase_grid_of(const Model& m, Scratch::Impl& w, const std::vector<std:
           if (q == c || (c_query && q < c)) continue;
           const bool owner = (std::max(rc[0], en.lo[0]) == x) & (std::max(rc[1], en.lo[1]) == y) &
                              (std::max(rc[2], en.lo[2]) == z);
-          if (owner & overlap(C, en.box) && !segments_adjacent(m, q, c)) list.push_back({std::min(q, c), std::max(q, c)});
+          if (owner & boxes_overlap(C, en.box) && !segments_adjacent(m, q, c)) list.push_back({std::min(q, c), std::max(q, c)});
         }
       });
     }

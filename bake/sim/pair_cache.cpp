@@ -46,11 +46,6 @@ inline double half_length(const double* r) {
   return 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
-// Pair order (a, then b) as one integer comparison.
-inline std::uint64_t pair_key(const SegmentPair& p) {
-  return static_cast<std::uint64_t>(static_cast<std::uint32_t>(p.a)) << 32 | static_cast<std::uint32_t>(p.b);
-}
-inline bool pair_less(const SegmentPair& p, const SegmentPair& q) { return pair_key(p) < pair_key(q); }
 
 }  // namespace
 
@@ -147,7 +142,7 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
       double s = 0.0, t = 0.0, delta[3];
       if (closest_params(ra, ra + 3, rb, rb + 3, s, t, delta) < lim * lim) list.push_back(p);
     }
-    std::sort(list.begin(), list.end(), pair_less);
+    std::sort(list.begin(), list.end());
   }, 256);
   // The workers' sorted runs, merged pairwise into pair order.
   fresh.clear();
@@ -165,7 +160,7 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
     for (std::size_t r = 0; r + 1 < runs.size(); r += 2) {
       const auto b = fresh.begin();
       if (r + 2 < runs.size())
-        std::merge(b + runs[r], b + runs[r + 1], b + runs[r + 1], b + runs[r + 2], std::back_inserter(pc.merged), pair_less);
+        std::merge(b + runs[r], b + runs[r + 1], b + runs[r + 1], b + runs[r + 2], std::back_inserter(pc.merged));
       else
         pc.merged.insert(pc.merged.end(), b + runs[r], b + runs[r + 1]);
       runs[out++] = pc.merged.size();
@@ -179,7 +174,7 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
   const auto& old = w.pairs;
   auto split = [&](const std::vector<SegmentPair>& list, int k) {
     const SegmentPair at{static_cast<std::int32_t>(w.pool.range_begin(G, k)), 0};
-    return static_cast<std::size_t>(std::lower_bound(list.begin(), list.end(), at, pair_less) - list.begin());
+    return static_cast<std::size_t>(std::lower_bound(list.begin(), list.end(), at) - list.begin());
   };
   auto keep = [&](const SegmentPair& p) { return (pc.refresh[uz(p.a)] | pc.refresh[uz(p.b)]) == 0; };
   constexpr std::int64_t kMinPerWorker = std::int64_t{1} << 14;
@@ -214,7 +209,7 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
       SegmentPair* out = pc.merged.data() + w.workers[uz(k)].count;
       std::size_t i = ob;
       for (std::size_t f = fb; f < fe; ++f) {
-        for (; i < oe && pair_less(old[i], fresh[f]); ++i)
+        for (; i < oe && old[i] < fresh[f]; ++i)
           if (keep(old[i])) *out++ = old[i];
         *out++ = fresh[f];
       }

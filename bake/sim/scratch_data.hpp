@@ -20,11 +20,24 @@ struct Aabb {
   std::array<double, 3> hi{};
 };
 
+/// True when the boxes overlap (touching counts). Branch-free: in the broad phase the outcome
+/// is unpredictable, and mispredictions dominated the query.
+inline bool boxes_overlap(const Aabb& A, const Aabb& B) {
+  return static_cast<bool>((A.lo[0] <= B.hi[0]) & (B.lo[0] <= A.hi[0]) & (A.lo[1] <= B.hi[1]) &
+                           (B.lo[1] <= A.hi[1]) & (A.lo[2] <= B.hi[2]) & (B.lo[2] <= A.hi[2]));
+}
+
 /// A candidate pair of segments, a < b.
 struct SegmentPair {
   std::int32_t a = 0;
   std::int32_t b = 0;
   friend bool operator==(const SegmentPair&, const SegmentPair&) = default;
+  /// Pair order, by a then b: the order every pair list is kept in. One integer comparison
+  /// (segment indices are never negative).
+  friend bool operator<(const SegmentPair& p, const SegmentPair& q) { return p.key() < q.key(); }
+  std::uint64_t key() const {
+    return static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32 | static_cast<std::uint32_t>(b);
+  }
 };
 
 /// A noodle-noodle contact: closest points where it was found. Compact (48 bytes): the solve

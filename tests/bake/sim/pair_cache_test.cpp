@@ -26,8 +26,6 @@ std::vector<SegmentPair> pairs_within_reach(const Model& m, const State& st, con
   return out;
 }
 
-bool pair_less(const SegmentPair& p, const SegmentPair& q) { return p.a != q.a ? p.a < q.a : p.b < q.b; }
-
 }  // namespace
 
 TEST_CASE("the pair cache lists every pair within reach, step after step", "[pair_cache]") {
@@ -52,12 +50,12 @@ TEST_CASE("the pair cache lists every pair within reach, step after step", "[pai
       ++queries;
       partial += w.cache.compact ? 0 : 1;
       INFO("broad phase " << int(bp) << ", step " << n);
-      REQUIRE(std::is_sorted(w.pairs.begin(), w.pairs.end(), pair_less));
+      REQUIRE(std::is_sorted(w.pairs.begin(), w.pairs.end()));
       REQUIRE(std::adjacent_find(w.pairs.begin(), w.pairs.end()) == w.pairs.end());
       const auto within = pairs_within_reach(*m, st, w);
       for (const SegmentPair& p : within) {
         INFO("pair " << p.a << ", " << p.b);
-        REQUIRE(std::binary_search(w.pairs.begin(), w.pairs.end(), p, pair_less));
+        REQUIRE(std::binary_search(w.pairs.begin(), w.pairs.end(), p));
       }
       needed += within.size();
       // The narrow phase consumes a full query's compaction flag (as in a step).
@@ -66,6 +64,14 @@ TEST_CASE("the pair cache lists every pair within reach, step after step", "[pai
     CHECK(needed > 2000);          // the pile really had contacts
     CHECK(partial > queries / 2);  // and most queries refreshed only part of it
   }
+}
+
+TEST_CASE("pair order is by the first segment, then the second", "[pair_cache]") {
+  CHECK(SegmentPair{1, 5} < SegmentPair{2, 0});
+  CHECK(SegmentPair{1, 2} < SegmentPair{1, 3});
+  CHECK_FALSE(SegmentPair{2, 0} < SegmentPair{1, 5});
+  CHECK_FALSE(SegmentPair{1, 3} < SegmentPair{1, 3});
+  CHECK(SegmentPair{0, 70000} < SegmentPair{1, 0});  // b never spills into a
 }
 
 TEST_CASE("a fresh pair cache or another thread count steps the same", "[pair_cache][threads]") {
