@@ -10,12 +10,7 @@ namespace {
 
 // The box of segment g (masses i, i + 1 at x) grown by `grow` on every side.
 inline void set_box(Aabb& box, const Eigen::Matrix3Xd& x, Eigen::Index i, double grow) {
-  for (int k = 0; k < 3; ++k) {
-    const double p = x(k, i);
-    const double q = x(k, i + 1);
-    box.lo[uz(k)] = std::min(p, q) - grow;
-    box.hi[uz(k)] = std::max(p, q) + grow;
-  }
+  segment_box(box, x.col(i).data(), x.col(i + 1).data(), grow);
 }
 
 }  // namespace

@@ -34,18 +34,10 @@ constexpr double kSlack = 1e-9;
 // the narrow phase compacts the list) instead of refreshing them one by one and merging.
 constexpr std::int64_t kFullShareDen = 2;
 
-inline void ref_box(Aabb& box, const std::array<double, 6>& r, double grow) {
-  for (int k = 0; k < 3; ++k) {
-    box.lo[uz(k)] = std::min(r[uz(k)], r[uz(k) + 3]) - grow;
-    box.hi[uz(k)] = std::max(r[uz(k)], r[uz(k) + 3]) + grow;
-  }
-}
-
 inline double half_length(const double* r) {
   const double dx = r[3] - r[0], dy = r[4] - r[1], dz = r[5] - r[2];
   return 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz);
 }
-
 
 }  // namespace
 
@@ -93,7 +85,8 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
           pc.ref[uz(g)] = {st.x(0, i), st.x(1, i), st.x(2, i), st.x(0, i + 1), st.x(1, i + 1), st.x(2, i + 1)};
           pc.reach[uz(g)] = w.reach[uz(g)] + skin;
         }
-        ref_box(w.aabb[uz(g)], pc.ref[uz(g)], 0.5 * D + pc.reach[uz(g)]);
+        const double* r = pc.ref[uz(g)].data();
+        segment_box(w.aabb[uz(g)], r, r + 3, 0.5 * D + pc.reach[uz(g)]);
       }
     }, 512);
   };

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <vector>
 
 #include "bake/sim/model_data.hpp"
@@ -38,6 +39,13 @@ void tool_sweeps(const Model& model, const State& state, Scratch::Impl& w);
 void advance_tools(const Model& model, State& state, Scratch::Impl& w, double t_end_s);
 
 // ---- broad phase (broadphase_*.cpp) ----
+/// The box of the segment from p to q (three doubles each), grown by `grow` on every side.
+inline void segment_box(Aabb& box, const double* p, const double* q, double grow) {
+  for (int k = 0; k < 3; ++k) {
+    box.lo[uz(k)] = std::min(p[k], q[k]) - grow;
+    box.hi[uz(k)] = std::max(p[k], q[k]) + grow;
+  }
+}
 /// Segment boxes from positions `x`, each grown by `pad` plus, when `v` is given, the distance
 /// its masses can travel in `dt_s` (twice |v| dt plus gravity's share, SPEC A4 broad phase).
 void compute_aabbs(const Model& model, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v,
