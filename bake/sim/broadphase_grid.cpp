@@ -254,9 +254,10 @@ bool broadphase_grid_of(const Model& m, Scratch::Impl& w, const std::vector<std:
     });
   }
   // Every segment against the listed queries, each pair from its owner cell; a pair of two
-  // queries from the lower one's walk.
+  // queries from the lower one's walk. Chunks of segments go to whichever worker is free (the
+  // pairs come out in no set order anyway).
   for (auto& wb : w.workers) wb.pairs.clear();
-  w.pool.run(G, [&](int worker, std::int64_t b, std::int64_t e) {
+  w.pool.run_chunks(G, 256, [&](int worker, std::int64_t, std::int64_t b, std::int64_t e) {
     auto& list = w.workers[uz(worker)].pairs;
     for (auto cg = b; cg < e; ++cg) {
       const auto c = static_cast<std::int32_t>(cg);

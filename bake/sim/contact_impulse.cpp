@@ -153,7 +153,6 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
   // pile's extent, cut at its quantiles. Integer counts and exact min/max only, so the slabs
   // are the same for every thread count.
   constexpr int kBins = 256;
-  const int T = w.pool.size();
   for (auto& wb : w.workers) {
     wb.lo = std::numeric_limits<double>::infinity();
     wb.hi = -wb.lo;
@@ -185,8 +184,8 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
   }
   auto slab = [&](Eigen::Index i) { return static_cast<int>(slab_of_bin[uz(bin(i))]); };
   auto group_of = [&](const Contact& c) {
-    const Eigen::Index ia = m.seg_mass[uz(c.a)];
-    const Eigen::Index ib = m.seg_mass[uz(c.b)];
+    const Eigen::Index ia = c.ia;
+    const Eigen::Index ib = c.ib;
     const int s0 = slab(ia), s1 = slab(ia + 1), s2 = slab(ib), s3 = slab(ib + 1);
     const int lo = std::min(std::min(s0, s1), std::min(s2, s3));
     const int hi = std::max(std::max(s0, s1), std::max(s2, s3));
@@ -196,38 +195,43 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
   };
   std::size_t found = 0;
   for (const auto& wb : w.workers) found += wb.contacts.size();
-  const std::int64_t min_per_worker = found >= kMinParallelContacts ? 1 : std::int64_t{1} << 40;
-  // Counting sort by group, each worker over its own list (worker lists hold ascending pair
-  // ranges), then the offsets interleave the workers in order: within a group the contacts
-  // stay in pair order whatever the thread count.
-  w.pool.run(T, [&](int, std::int64_t b, std::int64_t e) {
-    for (auto k = b; k < e; ++k) {
-      auto& wb = w.workers[uz(k)];
-      wb.group_count.fill(0);
-      for (Contact& c : wb.contacts) {
-        c.group = static_cast<std::uint8_t>(group_of(c));
-        ++wb.group_count[c.group];
-      }
+  const std::int64_t min_chunks = found >= kMinParallelContacts ? 1 : std::int64_t{1} << 40;
+  const auto chunks = static_cast<std::int64_t>(w.chunks.size());
+  auto chunk_contacts = [&](std::int64_t k) {
+    const ChunkOut& out = w.chunks[uz(k)];
+    Contact* first = w.workers[uz(out.worker)].contacts.data();
+    return std::pair<Contact*, Contact*>(first + out.contacts_begin, first + out.contacts_end);
+  };
+  // Counting sort by group, chunk by chunk (contact_candidates' chunks hold ascending pair
+  // ranges), then the offsets interleave the chunks in order: within a group the contacts stay
+  // in pair order whatever the thread count.
+  w.pool.run_chunks(chunks, 1, [&](int, std::int64_t k, std::int64_t, std::int64_t) {
+    auto& count = w.chunks[uz(k)].group_count;
+    count.fill(0);
+    auto [c, end] = chunk_contacts(k);
+    for (; c != end; ++c) {
+      c->group = static_cast<std::uint8_t>(group_of(*c));
+      ++count[c->group];
     }
-  }, min_per_worker);
+  }, min_chunks);
   std::int64_t total = 0;
   for (int g = 0; g < kContactGroups; ++g) {
     w.contact_group[uz(g)] = total;
-    for (auto& wb : w.workers) {
-      const std::int64_t n = wb.group_count[uz(g)];
-      wb.group_count[uz(g)] = total;
+    for (ChunkOut& out : w.chunks) {
+      const std::int64_t n = out.group_count[uz(g)];
+      out.group_count[uz(g)] = total;
       total += n;
     }
   }
   w.contact_group[kContactGroups] = total;
   w.contacts.resize(uz(total));
   w.active.resize(uz(total));
-  w.pool.run(T, [&](int, std::int64_t b, std::int64_t e) {
-    for (auto k = b; k < e; ++k) {
-      auto& wb = w.workers[uz(k)];
-      for (const Contact& c : wb.contacts) w.contacts[uz(wb.group_count[c.group]++)] = c;
-    }
-  }, min_per_worker);
+  w.vn_pre.resize(uz(total));
+  w.pool.run_chunks(chunks, 1, [&](int, std::int64_t k, std::int64_t, std::int64_t) {
+    auto& offset = w.chunks[uz(k)].group_count;
+    auto [c, end] = chunk_contacts(k);
+    for (; c != end; ++c) w.contacts[uz(offset[c->group]++)] = *c;
+  }, min_chunks);
 }
 
 void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_contact) {
@@ -266,17 +270,17 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
   // active: listed for the later passes and the velocities, its approach speed and pins taken.
   auto solve = [&](int worker, int g, std::int64_t k, bool first) {
     Contact& c = w.contacts[uz(k)];
-    const Eigen::Index ia = m.seg_mass[uz(c.a)];
-    const Eigen::Index ib = m.seg_mass[uz(c.b)];
+    const Eigen::Index ia = c.ia;
+    const Eigen::Index ib = c.ib;
     const double C = contact_gap(m, st, c, ia, ib);
     const Eigen::Vector3d n = c.normal();
     if (first) c.active = false;
     if (C >= 0.0) return;
     if (!c.active) {
       c.active = true;
-      w.active[uz(w.contact_group[uz(g)] + w.active_count[uz(g)].n++)] = k;
+      w.active[uz(w.contact_group[uz(g)] + w.active_count[uz(g)].n++)] = static_cast<std::int32_t>(k);
       // The approach speed before any response of this substep (velocities change only later).
-      c.vn_pre = n.dot(lerp(st.v, ia, c.s) - lerp(st.v, ib, c.t));
+      w.vn_pre[uz(k)] = n.dot(lerp(st.v, ia, c.s) - lerp(st.v, ib, c.t));
       c.pinned = pins(m, st, w, ia, ib, n);
       ++w.workers[uz(worker)].count;
     }
@@ -334,8 +338,7 @@ void impulse_velocities(const Model& m, State& st, Scratch::Impl& w) {
   };
   for_each_contact(w, true, [&](int, int, std::int64_t k) {
     const Contact& c = w.contacts[uz(k)];
-    resolve(m.seg_mass[uz(c.a)], c.s, m.seg_mass[uz(c.b)], c.t, contact_weights(wi, c.pinned), c.normal(), c.vn_pre,
-              nullptr);
+    resolve(c.ia, c.s, c.ib, c.t, contact_weights(wi, c.pinned), c.normal(), w.vn_pre[uz(k)], nullptr);
   });
   const Weights tool_side{wi, wi, 0.0, 0.0};
   for (auto& wb : w.workers)

@@ -29,11 +29,10 @@ void thesis_response(const Model& m, State& st, Scratch::Impl& w) {
   const double e = m.spec.contact.restitution;
   std::int32_t active = 0;
   for (auto& wb : w.workers) {
-    for (Contact& c : wb.contacts) {
-      c.active = c.d1 < c.d0 && c.d1 <= m.contact_distance_m;  // [3.4], [3.5]
-      if (!c.active) continue;
-      const Eigen::Index ia = m.seg_mass[uz(c.a)];
-      const Eigen::Index ib = m.seg_mass[uz(c.b)];
+    for (const Contact& c : wb.contacts) {
+      if (!c.active) continue;  // [3.4], [3.5], tested by the narrow phase
+      const Eigen::Index ia = c.ia;
+      const Eigen::Index ib = c.ib;
       const Eigen::Vector3d va = 0.5 * (st.v.col(ia) + st.v.col(ia + 1));  // [3.6]
       const Eigen::Vector3d vb = 0.5 * (st.v.col(ib) + st.v.col(ib + 1));
       const Eigen::Vector3d va2 = 0.5 * ((1.0 - e) * va + (1.0 + e) * vb);  // [3.7]

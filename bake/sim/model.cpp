@@ -137,6 +137,7 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   constexpr std::size_t kContactsPerSegment = 12;
   contacts.reserve(kContactsPerSegment * G + 256);
   active.reserve(kContactsPerSegment * G + 256);
+  vn_pre.reserve(kContactsPerSegment * G + 256);
   aabb.resize(G);
   grow.resize(G);
   sphere.resize(G);
@@ -148,16 +149,17 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   grid.entries.reserve(std::max<std::size_t>(12 * G, 1024));
   grid.oversize.reserve(G);
   workers.resize(uz(pool.size()));
-  // Workers hold about an equal share; twice that covers an uneven split, and small scenes run
-  // on one worker (below the pool's thresholds), hence the floor.
+  // Chunked phases (ThreadPool::run_chunks) let one worker take every chunk, hence whole-pile
+  // reserves for the pair and contact lists; segments split in equal shares.
   const std::size_t T = uz(pool.size());
   for (auto& wb : workers) {
-    wb.pairs.reserve(std::max<std::size_t>(2 * kPairsPerSegment * G / T, 4096));
+    wb.pairs.reserve(std::max<std::size_t>(kPairsPerSegment * G, 4096));
     wb.segments.reserve(G / T + 1);
-    wb.contacts.reserve(std::max<std::size_t>(2 * kContactsPerSegment * G / T, 4096));
+    wb.contacts.reserve(std::max<std::size_t>(kContactsPerSegment * G, 4096));
     wb.tool_contacts.reserve(std::max<std::size_t>(G * uz(model.tools) / uz(pool.size()), 64));
   }
   pairs.reserve(kPairsPerSegment * G + 256);
+  chunks.reserve(kPairsPerSegment * G / uz(kPairChunk) + 1);
   cache.ref.resize(G);
   cache.reach.assign(G, 0.0);
   cache.refresh.assign(G, 0);

@@ -55,14 +55,15 @@ void narrow_phase(const Model& m, const State& st, Scratch::Impl& w) {
         c1 = closest_points(st.x.col(ia), st.x.col(ia + 1), st.x.col(ib), st.x.col(ib + 1));
       if (thesis && c1.distance > D) continue;  // [3.5] needs d(t+dt) <= D
       Contact c;
-      c.a = pr.a;
-      c.b = pr.b;
+      c.ia = static_cast<std::int32_t>(ia);
+      c.ib = static_cast<std::int32_t>(ib);
       c.s = static_cast<float>(c0.s);
       c.t = static_cast<float>(c0.t);
       c.n = safe_normal(c0.delta, c0.distance, c1.delta).cast<float>();
-      c.d0 = static_cast<float>(c0.distance);
-      c.d1 = static_cast<float>(c1.distance);
-      c.vn_pre = c.normal().dot(lerp(st.v, ia, c.s) - lerp(st.v, ib, c.t));
+      // [3.4] approaching and [3.5] within D, on the distances rounded to float (as kept).
+      const auto d0 = static_cast<float>(c0.distance);
+      const auto d1 = static_cast<float>(c1.distance);
+      c.active = d1 < d0 && d1 <= D;
       list.push_back(c);
     }
   }, 512);
@@ -82,9 +83,17 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, doubl
   // Bounding spheres at the step's start, grown by the segments' reach.
   segment_spheres(m, st.x, w, [&](std::int64_t g, Eigen::Index) { return w.reach[uz(g)]; });
   for (auto& wb : w.workers) wb.contacts.clear(), wb.pairs.clear();
-  w.pool.run(static_cast<std::int64_t>(w.pairs.size()), [&](int worker, std::int64_t b, std::int64_t e) {
+  const auto n = static_cast<std::int64_t>(w.pairs.size());
+  w.chunks.resize(uz((n + kPairChunk - 1) / kPairChunk));
+  // Chunks of pairs, taken by whichever worker is free; each chunk's output is found again by
+  // its index (w.chunks), so the lists merge in pair order whatever ran where.
+  w.pool.run_chunks(n, kPairChunk, [&](int worker, std::int64_t chunk, std::int64_t b, std::int64_t e) {
     auto& list = w.workers[uz(worker)].contacts;
     auto& listed = w.workers[uz(worker)].pairs;
+    ChunkOut& out = w.chunks[uz(chunk)];
+    out.worker = worker;
+    out.contacts_begin = static_cast<std::int64_t>(list.size());
+    out.pairs_begin = static_cast<std::int64_t>(listed.size());
     for (auto k = b; k < e; ++k) {
       const SegmentPair pr = w.pairs[uz(k)];
       if (spheres_apart(w, pr, D)) {
@@ -105,8 +114,8 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, doubl
       if (d2 >= keep * keep) continue;
       const double dist = std::sqrt(d2);
       Contact c;
-      c.a = pr.a;
-      c.b = pr.b;
+      c.ia = static_cast<std::int32_t>(ia);
+      c.ib = static_cast<std::int32_t>(ib);
       c.s = static_cast<float>(cs);
       c.t = static_cast<float>(ct);
       Eigen::Vector3d n(delta[0], delta[1], delta[2]);
@@ -119,16 +128,19 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, doubl
         n = safe_normal(n, dist, da.cross(db));
       }
       c.n = n.cast<float>();
-      c.d0 = static_cast<float>(dist);
-      c.d1 = c.d0;
       c.tracked = reach > track_travel || (w.near_tool[uz(pr.a)] | w.near_tool[uz(pr.b)]) != 0;
       list.push_back(c);
     }
+    out.contacts_end = static_cast<std::int64_t>(list.size());
+    out.pairs_end = static_cast<std::int64_t>(listed.size());
   }, 512);
   if (compact) {
-    // Workers ran ascending ranges of the pairs: concatenated in order, the list stays sorted.
+    // Concatenated in chunk order, the kept pairs stay sorted.
     w.pairs.clear();
-    for (const auto& wb : w.workers) w.pairs.insert(w.pairs.end(), wb.pairs.begin(), wb.pairs.end());
+    for (const ChunkOut& out : w.chunks) {
+      const auto& listed = w.workers[uz(out.worker)].pairs;
+      w.pairs.insert(w.pairs.end(), listed.begin() + out.pairs_begin, listed.begin() + out.pairs_end);
+    }
     w.cache.compact = false;
   }
   group_contacts(m, st, w);

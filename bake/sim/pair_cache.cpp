@@ -114,10 +114,12 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
     return;
   }
   // 3. The refreshed segments' pairs within D + q_a + q_b at their references (the box test is
-  // looser), merged into the kept pairs of the others, in pair order.
+  // looser), merged into the kept pairs of the others, in pair order. Chunks go to whichever
+  // worker is free; each worker then sorts what it kept, and the sorted runs are merged.
   auto& fresh = pc.fresh;
   for (auto& wb : w.workers) wb.pairs.clear();
-  w.pool.run(static_cast<std::int64_t>(fresh.size()), [&](int worker, std::int64_t b, std::int64_t e) {
+  w.pool.run_chunks(static_cast<std::int64_t>(fresh.size()), kPairChunk, [&](int worker, std::int64_t, std::int64_t b,
+                                                                               std::int64_t e) {
     auto& list = w.workers[uz(worker)].pairs;
     for (auto k = b; k < e; ++k) {
       const SegmentPair p = fresh[uz(k)];
@@ -135,8 +137,10 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
       double s = 0.0, t = 0.0, delta[3];
       if (closest_params(ra, ra + 3, rb, rb + 3, s, t, delta) < lim * lim) list.push_back(p);
     }
-    std::sort(list.begin(), list.end());
   }, 256);
+  w.pool.run(w.pool.size(), [&](int, std::int64_t b, std::int64_t e) {
+    for (auto k = b; k < e; ++k) std::sort(w.workers[uz(k)].pairs.begin(), w.workers[uz(k)].pairs.end());
+  }, 1);
   // The workers' sorted runs, merged pairwise into pair order.
   fresh.clear();
   auto& runs = pc.runs;

@@ -40,19 +40,20 @@ struct SegmentPair {
   }
 };
 
-/// A noodle-noodle contact: closest points where it was found. Compact (48 bytes): the solve
-/// streams hundreds of thousands of these every substep. Floats carry the points and the normal
-/// to ~1e-7 of a segment and of a unit vector, far below any length the contact resolves.
+/// A noodle-noodle contact: closest points where it was found. Compact (32 bytes, two to a
+/// cache line): the solve streams hundreds of thousands of these every substep. Its segments
+/// are named by their first masses (the solve's indices, one lookup less per visit). Floats
+/// carry the points and the normal to ~1e-7 of a segment and of a unit vector, far below any
+/// length the contact resolves.
 struct Contact {
-  std::int32_t a = 0;     ///< segment a (masses seg_mass[a], +1)
-  std::int32_t b = 0;     ///< segment b, a < b
+  std::int32_t ia = 0;    ///< first mass of segment a (its masses ia, ia + 1)
+  std::int32_t ib = 0;    ///< first mass of segment b; segment a < segment b
   float s = 0.0f;         ///< barycentric parameter of the closest point on a
   float t = 0.0f;         ///< ... on b
   Eigen::Vector3f n = Eigen::Vector3f::Zero();  ///< unit normal from b to a where it was found
-  float d0 = 0.0f;        ///< m, closest distance at the substep's start, d(t) of [3.4]
-  float d1 = 0.0f;        ///< m, closest distance at the predicted positions, d(t+dt) of [3.4]
-  double vn_pre = 0.0;    ///< m/s, n . (v_a - v_b) before the response
-  bool active = false;    ///< the response acted on this contact
+  /// The response acts on this contact (thesis: tests [3.4] and [3.5] passed; impulse model:
+  /// closer than D in this substep's first position pass).
+  bool active = false;
   std::uint8_t pinned = 0;///< bits a0, a1, b0, b1: masses the floor holds against this contact
   std::uint8_t group = 0; ///< solve group (group_contacts)
   /// The segments can move a good part of a segment length against each other before the
@@ -60,6 +61,7 @@ struct Contact {
   bool tracked = false;
   Eigen::Vector3d normal() const { return n.cast<double>(); }
 };
+static_assert(sizeof(Contact) == 32);
 
 /// Solve groups of the impulse model's noodle contacts: kContactSlabs slabs of the pan along x
 /// (contacts whose four masses lie in one slab), the kContactSlabs - 1 boundaries between them
@@ -124,6 +126,18 @@ struct PairCache {
   bool compact = false;
 };
 
+/// Pairs per chunk in the chunked phases over candidate pairs (ThreadPool::run_chunks).
+constexpr std::int64_t kPairChunk = 2048;
+
+/// Where one chunk of a chunked phase (ThreadPool::run_chunks) left its output: the worker whose
+/// lists hold it and its ranges there, merged in chunk order.
+struct ChunkOut {
+  std::int32_t worker = 0;
+  std::int64_t contacts_begin = 0, contacts_end = 0;  ///< in that worker's `contacts`
+  std::int64_t pairs_begin = 0, pairs_end = 0;        ///< in that worker's `pairs`
+  std::array<std::int64_t, kContactGroups> group_count{};  ///< contacts per solve group, then offsets
+};
+
 /// Per-worker outputs, merged in worker order.
 struct WorkerBuffers {
   std::vector<SegmentPair> pairs;
@@ -169,13 +183,16 @@ struct Scratch::Impl {
   GridScratch grid;
   std::vector<WorkerBuffers> workers;  ///< [threads]
   std::vector<SegmentPair> pairs;      ///< candidate pairs, sorted
+  std::vector<ChunkOut> chunks;        ///< [chunks of pairs] contact_candidates' outputs
   PairCache cache;                     ///< impulse model: the pairs kept between queries
   std::vector<double> reach;           ///< [G] m, contact reach of each segment (impulse model)
   std::vector<Contact> contacts;       ///< the noodle contacts being solved, by group, each
                                        ///< group in pair order
   std::array<std::int64_t, kContactGroups + 1> contact_group{};  ///< first contact of each group
-  std::vector<std::int64_t> active;    ///< per group, from its first contact: the contacts the
+  std::vector<std::int32_t> active;    ///< per group, from its first contact: the contacts the
                                        ///< first position pass of this substep acted on
+  std::vector<double> vn_pre;          ///< [contacts] m/s, n . (v_a - v_b) of an active contact
+                                       ///< before this substep's response
   /// How many, per group; one cache line each: the groups' workers count at the same time.
   struct alignas(64) GroupCount {
     std::int64_t n = 0;

@@ -1,9 +1,10 @@
 #pragma once
 /// \file thread_pool.hpp
-/// A small fixed pool of worker threads for the step's data-parallel phases. Work is split
-/// into fixed contiguous index ranges, one per worker, in worker order (no work stealing), so
-/// each phase's per-worker outputs can be merged in worker order and every thread count gives
-/// the same result. Worker 0 is the calling thread. Idle workers spin for a moment before they
+/// A small fixed pool of worker threads for the step's data-parallel phases. `run` splits work
+/// into fixed contiguous index ranges, one per worker, in worker order, so each phase's
+/// per-worker outputs can be merged in worker order; `run_chunks` hands out fixed chunks to
+/// whichever worker is free, and its callers merge by chunk index. Either way every thread
+/// count gives the same result. Worker 0 is the calling thread. Idle workers spin for a moment before they
 /// block, so that a step's many short phases do not each pay for waking a thread.
 
 #include <atomic>
@@ -55,6 +56,28 @@ class ThreadPool {
     run(T, [&](int worker, std::int64_t b, std::int64_t e) {
       for (auto start = b; start < e; ++start)
         for (auto i = start; i < n; i += T) fn(worker, i);
+    }, 1);
+  }
+
+  /// Calls `fn(worker, chunk, begin, end)` for every chunk [chunk * size, min(n, (chunk + 1) *
+  /// size)) of [0, n), each taken by whichever worker is free next: balanced when items differ
+  /// in cost or the cores in speed. Below `min_per_worker` items per worker everything runs on
+  /// the caller. The caller must keep each chunk's output by its chunk index (and merge in chunk
+  /// order), never depending on which worker ran it. Never allocates.
+  template <class F>
+  void run_chunks(std::int64_t n, std::int64_t size, F&& fn, std::int64_t min_per_worker = 256) {
+    if (n <= 0) return;
+    const std::int64_t chunks = (n + size - 1) / size;
+    auto one = [&](int worker, std::int64_t c) { fn(worker, c, c * size, c + 1 == chunks ? n : (c + 1) * size); };
+    if (workers_for(n, min_per_worker) == 1 || chunks < threads_) {
+      for (std::int64_t c = 0; c < chunks; ++c) one(0, c);
+      return;
+    }
+    std::atomic<std::int64_t> next{0};
+    run(threads_, [&](int worker, std::int64_t, std::int64_t) {
+      for (std::int64_t c = next.fetch_add(1, std::memory_order_relaxed); c < chunks;
+           c = next.fetch_add(1, std::memory_order_relaxed))
+        one(worker, c);
     }, 1);
   }
 

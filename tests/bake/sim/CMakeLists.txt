@@ -12,5 +12,6 @@ np_add_test(np_sim_tests
     placement_test.cpp
     tools_test.cpp
     rng_test.cpp
+    thread_pool_test.cpp
   LIBS np_sim
 )
