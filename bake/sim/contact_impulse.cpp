@@ -227,6 +227,7 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
   w.contacts.resize(uz(total));
   w.active.resize(uz(total));
   w.vn_pre.resize(uz(total));
+  w.contact_active.resize(uz(total));
   w.pool.run_chunks(chunks, 1, [&](int, std::int64_t k, std::int64_t, std::int64_t) {
     auto& offset = w.chunks[uz(k)].group_count;
     auto [c, end] = chunk_contacts(k);
@@ -274,10 +275,13 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
     const Eigen::Index ib = c.ib;
     const double C = contact_gap(m, st, c, ia, ib);
     const Eigen::Vector3d n = c.normal();
-    if (first) c.active = false;
+    // The flags are a byte array of their own: the first pass reads every contact but writes
+    // only the active ones, so an inactive contact's cache line is never dirtied.
+    std::uint8_t& flag = w.contact_active[uz(k)];
+    if (first) flag = 0;
     if (C >= 0.0) return;
-    if (!c.active) {
-      c.active = true;
+    if (flag == 0) {
+      flag = 1;
       w.active[uz(w.contact_group[uz(g)] + w.active_count[uz(g)].n++)] = static_cast<std::int32_t>(k);
       // The approach speed before any response of this substep (velocities change only later).
       w.vn_pre[uz(k)] = n.dot(lerp(st.v, ia, c.s) - lerp(st.v, ib, c.t));
@@ -307,6 +311,7 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
   for (std::int32_t k : w.held) w.held_n.col(k).setZero(), w.held_flag[uz(k)] = 0;
   w.held.clear();
   w.last_contacts = std::max(w.last_contacts, active);
+  if (w.profiling) w.times.active += active;
 }
 
 void impulse_velocities(const Model& m, State& st, Scratch::Impl& w) {

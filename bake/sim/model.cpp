@@ -138,6 +138,7 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   contacts.reserve(kContactsPerSegment * G + 256);
   active.reserve(kContactsPerSegment * G + 256);
   vn_pre.reserve(kContactsPerSegment * G + 256);
+  contact_active.reserve(kContactsPerSegment * G + 256);
   aabb.resize(G);
   grow.resize(G);
   sphere.resize(G);

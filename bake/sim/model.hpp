@@ -109,6 +109,7 @@ struct PhaseTimes {
   std::int64_t steps = 0;                ///< steps timed
   std::int64_t pairs = 0;                ///< candidate pairs, summed over the steps
   std::int64_t contacts = 0;             ///< contact candidates (impulse model), summed over the steps
+  std::int64_t active = 0;               ///< contacts the response acted on, summed over the substeps
 };
 void set_profiling(Scratch& scratch, bool on);
 PhaseTimes phase_times(Scratch& scratch);

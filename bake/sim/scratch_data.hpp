@@ -51,8 +51,8 @@ struct Contact {
   float s = 0.0f;         ///< barycentric parameter of the closest point on a
   float t = 0.0f;         ///< ... on b
   Eigen::Vector3f n = Eigen::Vector3f::Zero();  ///< unit normal from b to a where it was found
-  /// The response acts on this contact (thesis: tests [3.4] and [3.5] passed; impulse model:
-  /// closer than D in this substep's first position pass).
+  /// Thesis model: tests [3.4] and [3.5] passed, the response acts on this contact. (The
+  /// impulse model keeps its flags beside the contacts, Scratch::Impl::contact_active.)
   bool active = false;
   std::uint8_t pinned = 0;///< bits a0, a1, b0, b1: masses the floor holds against this contact
   std::uint8_t group = 0; ///< solve group (group_contacts)
@@ -193,6 +193,7 @@ struct Scratch::Impl {
                                        ///< first position pass of this substep acted on
   std::vector<double> vn_pre;          ///< [contacts] m/s, n . (v_a - v_b) of an active contact
                                        ///< before this substep's response
+  std::vector<std::uint8_t> contact_active;  ///< [contacts] 1: closer than D in this substep
   /// How many, per group; one cache line each: the groups' workers count at the same time.
   struct alignas(64) GroupCount {
     std::int64_t n = 0;

@@ -113,6 +113,8 @@ int main(int argc, char** argv) {
         const double steps = double(std::max<std::int64_t>(pt.steps, 1));
         std::fprintf(stderr, "phase,%s,%d,pairs_per_step,%.0f,\nphase,%s,%d,contacts_per_step,%.0f,\n", sc.name,
                      threads, double(pt.pairs) / steps, sc.name, threads, double(pt.contacts) / steps);
+        std::fprintf(stderr, "phase,%s,%d,active_contacts_per_substep,%.0f,\n", sc.name, threads,
+                     double(pt.active) / double(std::max<std::int64_t>(pt.substeps, 1)));
       }
     }
   }
