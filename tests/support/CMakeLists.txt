@@ -17,5 +17,7 @@ function(np_add_test name)
   if(NP_SANITIZE)
     set(timeout 1800)
   endif()
-  catch_discover_tests(${name} PROPERTIES TIMEOUT ${timeout})
+  # --warn NoTests: a test whose name the discovery mangled (a bracket in it, say) matches
+  # nothing and must fail rather than pass having run nothing.
+  catch_discover_tests(${name} EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT ${timeout})
 endfunction()

@@ -4,7 +4,7 @@
 
 using np::sim::Rng;
 
-TEST_CASE("own RNG: reproducible, uniform in [0,1), normal with mean 0 and variance 1", "[rng]") {
+TEST_CASE("own RNG: reproducible, uniform from 0 up to 1, normal with mean 0 and variance 1", "[rng]") {
   std::array<std::uint64_t, 4> a{}, b{};
   Rng::seed(a, 42);
   Rng::seed(b, 42);
