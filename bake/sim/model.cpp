@@ -124,7 +124,6 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   lambda_stretch.assign(G, 0.0);
   lambda_bend.assign(G, 0.0);
   link_dir.assign(6 * G, 0.0);
-  pan_flags.assign(uz(P), 0);
   touched.assign(uz(P), 0);
   held_n = Eigen::Matrix3Xd::Zero(3, P);
   held_flag.assign(uz(P), 0);

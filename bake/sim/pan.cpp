@@ -28,11 +28,16 @@ inline void bounce(Eigen::Ref<Eigen::Vector3d> v, const Eigen::Vector3d& v_in, c
 
 }  // namespace
 
-void pan_positions(const Model& m, State& st, Scratch::Impl& w) {
+void pan_contact(const Model& m, State& st, Scratch::Impl& w) {
   const double r = m.noodle_radius_m;
   const double R = m.spec.pan.radius_m - r;
+  const double inv_h = 1.0 / m.h_s;
+  const PanSpec& pan = m.spec.pan;
+  const double thr = 2.0 * m.gravity.norm() * m.h_s;
+  // Both parts per mass in one sweep: each touches only its own mass.
   w.pool.run(m.masses, [&](int, std::int64_t b, std::int64_t e) {
     for (auto i = b; i < e; ++i) {
+      // Positions: above the floor, inside the wall.
       std::uint8_t flags = 0;
       if (st.x(2, i) < r) {
         st.x(2, i) = r;
@@ -44,25 +49,15 @@ void pan_positions(const Model& m, State& st, Scratch::Impl& w) {
         st.x(1, i) *= R / rho;
         flags |= kWall;
       }
-      w.pan_flags[uz(i)] = flags;
-    }
-  }, 1024);
-}
-
-void pan_velocities(const Model& m, State& st, Scratch::Impl& w) {
-  const double inv_h = 1.0 / m.h_s;
-  const PanSpec& pan = m.spec.pan;
-  const double thr = 2.0 * m.gravity.norm() * m.h_s;
-  w.pool.run(m.masses, [&](int, std::int64_t b, std::int64_t e) {
-    for (auto i = b; i < e; ++i) {
+      // Velocities: every correction of this substep becomes velocity, then the pan's
+      // restitution and friction where it pushed.
       const Eigen::Vector3d v_in = st.v.col(i);
       st.v.col(i) += (st.x.col(i) - w.x_pred.col(i)) * inv_h;
-      const std::uint8_t flags = w.pan_flags[uz(i)];
       if (flags & kFloor)
         bounce(st.v.col(i), v_in, Eigen::Vector3d::UnitZ(), pan.floor_restitution, pan.floor_friction, thr);
       if (flags & kWall) {
-        const double rho = std::sqrt(st.x(0, i) * st.x(0, i) + st.x(1, i) * st.x(1, i));
-        const Eigen::Vector3d n(-st.x(0, i) / rho, -st.x(1, i) / rho, 0.0);
+        const double rho_in = std::sqrt(st.x(0, i) * st.x(0, i) + st.x(1, i) * st.x(1, i));
+        const Eigen::Vector3d n(-st.x(0, i) / rho_in, -st.x(1, i) / rho_in, 0.0);
         bounce(st.v.col(i), v_in, n, pan.wall_restitution, pan.wall_friction, thr);
       }
     }

@@ -168,7 +168,6 @@ struct Scratch::Impl {
   std::vector<double> lambda_bend;     ///< [G]
   std::vector<double> link_dir;        ///< [6 G] XPBD: per noodle, its stretch links' unit
                                        ///< directions, then its bend links' (xyz each)
-  std::vector<std::uint8_t> pan_flags; ///< [P] bit 0: on the floor, bit 1: on the wall
   std::vector<std::uint8_t> touched;   ///< [P] thesis response re-derived this mass
   Eigen::Matrix3Xd held_n;             ///< [3 x P] unit normal of a tool holding the mass this
                                        ///< substep (from the tool towards it), else zero

@@ -93,8 +93,8 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
       clock.mark(kNarrow);
       thesis_response(m, st, w);       // [3.4]-[3.8]
       clock.mark(kSolve);
-      pan_positions(m, st, w);         // floor and wall
-      pan_velocities(m, st, w);        // corrections -> velocity, pan restitution and friction
+      pan_contact(m, st, w);           // floor and wall; corrections -> velocity, pan restitution
+                                       // and friction
       clock.mark(kPan);
       if (w.profiling) ++w.times.substeps;
     }
@@ -125,8 +125,7 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
       clock.mark(kTools);
       impulse_positions(m, st, w, fast_masses > 0);     // non-penetration along the normal
       clock.mark(kSolve);
-      pan_positions(m, st, w);
-      pan_velocities(m, st, w);
+      pan_contact(m, st, w);
       clock.mark(kPan);
       impulse_velocities(m, st, w);    // restitution e and friction between noodles
       clock.mark(kSolve);

@@ -141,11 +141,10 @@ void impulse_velocities(const Model& model, State& state, Scratch::Impl& w);
 void thesis_response(const Model& model, State& state, Scratch::Impl& w);
 
 // ---- pan (pan.cpp), SPEC A5 ----
-/// Projects every mass above the floor (z >= noodle radius) and inside the wall.
-void pan_positions(const Model& model, State& state, Scratch::Impl& w);
-/// v += (x - x_pred) / h for every mass (position corrections become velocity), then floor and
-/// wall restitution and friction for the masses the pan touched.
-void pan_velocities(const Model& model, State& state, Scratch::Impl& w);
+/// Projects every mass above the floor (z >= noodle radius) and inside the wall; then, for
+/// every mass, v += (x - x_pred) / h (this substep's position corrections become velocity) and
+/// floor and wall restitution and friction where the pan pushed it.
+void pan_contact(const Model& model, State& state, Scratch::Impl& w);
 
 // ---- stats (stats.cpp) ----
 /// `interpenetrations` = false skips the count (Stats::interpenetrations = -1).
