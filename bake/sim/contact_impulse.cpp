@@ -95,24 +95,15 @@ Eigen::Vector3d tool_point(const Model& m, const State& st, const ToolContact& c
 // Below this many contacts the groups run on the calling thread (the result is the same).
 constexpr std::size_t kMinParallelContacts = 2048;
 
-// Calls f(worker, group, k) for every noodle contact k, group by group (group_contacts): the
-// slabs' interiors in parallel, then the even and the odd slab boundaries, then the rest. The
-// groups of one phase share no mass, so the order among them never changes a bit. With
-// `active_only`, only the contacts the first position pass recorded as active this substep.
+// Calls f(worker, group) for every solve group (group_contacts): the slabs' interiors in
+// parallel, then the even and the odd slab boundaries, then the rest. The groups of one phase
+// share no mass, so the order among them never changes a bit.
 template <class F>
-void for_each_contact(Scratch::Impl& w, bool active_only, F&& f) {
+void for_each_group(Scratch::Impl& w, F&& f) {
   const bool parallel = w.contacts.size() >= kMinParallelContacts;
   auto phase = [&](int first, int count, int stride) {
     w.pool.run(count, [&](int worker, std::int64_t b, std::int64_t e) {
-      for (auto j = b; j < e; ++j) {
-        const int g = first + static_cast<int>(j) * stride;
-        const std::int64_t begin = w.contact_group[uz(g)];
-        if (active_only) {
-          for (std::int64_t i = 0; i < w.active_count[uz(g)].n; ++i) f(worker, g, w.active[uz(begin + i)]);
-        } else {
-          for (auto k = begin; k < w.contact_group[uz(g) + 1]; ++k) f(worker, g, k);
-        }
-      }
+      for (auto j = b; j < e; ++j) f(worker, first + static_cast<int>(j) * stride);
     }, parallel ? 1 : std::int64_t{1} << 40);
   };
   phase(0, kContactSlabs, 1);                                 // interiors
@@ -120,6 +111,10 @@ void for_each_contact(Scratch::Impl& w, bool active_only, F&& f) {
   phase(kContactSlabs + 1, (kContactSlabs - 1) / 2, 2);       // boundaries 1, 3, 5, ...
   phase(2 * kContactSlabs - 1, 1, 1);                         // contacts spanning more
 }
+
+// The active contacts of group g this substep (copies, in the order they became active).
+inline ActiveContact* active_begin(Scratch::Impl& w, int g) { return w.active.data() + w.contact_group[uz(g)]; }
+inline ActiveContact* active_end(Scratch::Impl& w, int g) { return active_begin(w, g) + w.active_count[uz(g)].n; }
 
 // A tracked contact's constraint: its points and normal first move to the current closest
 // points, unless the axes have passed each other (offset against the normal the contact had),
@@ -226,7 +221,6 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
   w.contact_group[kContactGroups] = total;
   w.contacts.resize(uz(total));
   w.active.resize(uz(total));
-  w.vn_pre.resize(uz(total));
   w.contact_active.resize(uz(total));
   w.pool.run_chunks(chunks, 1, [&](int, std::int64_t k, std::int64_t, std::int64_t) {
     auto& offset = w.chunks[uz(k)].group_count;
@@ -267,45 +261,70 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
       }
     }
   };
-  // One noodle contact in one pass. The first time a substep finds it closer than D, it becomes
-  // active: listed for the later passes and the velocities, its approach speed and pins taken.
-  auto solve = [&](int worker, int g, std::int64_t k, bool first) {
-    Contact& c = w.contacts[uz(k)];
-    const Eigen::Index ia = c.ia;
-    const Eigen::Index ib = c.ib;
-    const double C = contact_gap(m, st, c, ia, ib);
-    const Eigen::Vector3d n = c.normal();
-    // The flags are a byte array of their own: the first pass reads every contact but writes
-    // only the active ones, so an inactive contact's cache line is never dirtied.
-    std::uint8_t& flag = w.contact_active[uz(k)];
-    if (first) flag = 0;
-    if (C >= 0.0) return;
-    if (flag == 0) {
-      flag = 1;
-      w.active[uz(w.contact_group[uz(g)] + w.active_count[uz(g)].n++)] = static_cast<std::int32_t>(k);
-      // The approach speed before any response of this substep (velocities change only later).
-      w.vn_pre[uz(k)] = n.dot(lerp(st.v, ia, c.s) - lerp(st.v, ib, c.t));
-      c.pinned = pins(m, st, w, ia, ib, n);
-      ++w.workers[uz(worker)].count;
-    }
+  // A noodle contact closer than D: its correction, at the contact's points and normal.
+  auto push = [&](const Contact& c, double C) {
     const Weights wt = contact_weights(wi, c.pinned);
     const double W = wt.sum(c.s, c.t);
     if (W <= 0.0) return;
     const double dl = -C / W;
-    apply2(st.x, ia, c.s, wt.a0, wt.a1, n, dl);
-    apply2(st.x, ib, c.t, wt.b0, wt.b1, n, -dl);
+    const Eigen::Vector3d n = c.normal();
+    apply2(st.x, c.ia, c.s, wt.a0, wt.a1, n, dl);
+    apply2(st.x, c.ib, c.t, wt.b0, wt.b1, n, -dl);
+  };
+  // The first time a substep finds contact k closer than D it becomes active: its approach
+  // speed and pins are taken, and a copy of it goes to its group's active list, which the later
+  // passes and the velocities stream through (instead of gathering from the whole list).
+  auto activate = [&](int worker, int g, std::int64_t k, Contact& c) {
+    w.contact_active[uz(k)] = 1;
+    const Eigen::Vector3d n = c.normal();
+    ActiveContact& a = active_begin(w, g)[w.active_count[uz(g)].n++];
+    // The approach speed before any response of this substep (velocities change only later).
+    a.vn_pre = n.dot(lerp(st.v, c.ia, c.s) - lerp(st.v, c.ib, c.t));
+    c.pinned = pins(m, st, w, c.ia, c.ib, n);
+    a.c = c;
+    a.k = static_cast<std::int32_t>(k);
+    ++w.workers[uz(worker)].count;
+  };
+  // A pass over every contact of group g (the flags are a byte array of their own: the first
+  // pass reads every contact but writes only the active ones).
+  auto every = [&](int worker, int g, bool first) {
+    for (auto k = w.contact_group[uz(g)]; k < w.contact_group[uz(g) + 1]; ++k) {
+      Contact& c = w.contacts[uz(k)];
+      const double C = contact_gap(m, st, c, c.ia, c.ib);
+      if (first) w.contact_active[uz(k)] = 0;
+      if (C >= 0.0) continue;
+      if (w.contact_active[uz(k)] == 0) activate(worker, g, k, c);
+      push(c, C);
+    }
   };
   tools_pass(true);
   for (auto& wb : w.workers) wb.count = 0;
   w.active_count.fill({});
-  for_each_contact(w, false, [&](int worker, int g, std::int64_t k) { solve(worker, g, k, true); });
+  for_each_group(w, [&](int worker, int g) { every(worker, g, true); });
   // Later passes: in a pile one pass leaves a noodle squeezed between two others (or a tool)
   // pushed back in by the second correction (stacks converge slowly under Gauss-Seidel). While
   // the pile moves fast (`every_contact`) corrections are large and reach contacts the first
   // pass left inactive, so every contact is visited again; otherwise the active ones suffice.
   for (int pass = 1; pass < passes; ++pass) {
     tools_pass(false);
-    for_each_contact(w, !every_contact, [&](int worker, int g, std::int64_t k) { solve(worker, g, k, false); });
+    const bool last = pass + 1 == passes;
+    for_each_group(w, [&](int worker, int g) {
+      if (every_contact) {
+        every(worker, g, false);
+        // The copies of tracked contacts catch up with the points and normals these passes
+        // moved (the velocities read the copies).
+        if (last)
+          for (ActiveContact* a = active_begin(w, g); a != active_end(w, g); ++a)
+            if (a->c.tracked) a->c = w.contacts[uz(a->k)];
+        return;
+      }
+      for (ActiveContact* a = active_begin(w, g); a != active_end(w, g); ++a) {
+        const double C = contact_gap(m, st, a->c, a->c.ia, a->c.ib);
+        if (C < 0.0) push(a->c, C);
+        // A tracked contact's points and normal carry over to the next substep's first pass.
+        if (last && a->c.tracked) w.contacts[uz(a->k)] = a->c;
+      }
+    });
   }
   for (const auto& wb : w.workers) active += static_cast<std::int32_t>(wb.count);
   for (std::int32_t k : w.held) w.held_n.col(k).setZero(), w.held_flag[uz(k)] = 0;
@@ -341,9 +360,9 @@ void impulse_velocities(const Model& m, State& st, Scratch::Impl& w) {
     apply2(st.v, ia, s, wt.a0, wt.a1, dir, dvt / W);
     if (!v_tool) apply2(st.v, ib, t, wt.b0, wt.b1, dir, -dvt / W);
   };
-  for_each_contact(w, true, [&](int, int, std::int64_t k) {
-    const Contact& c = w.contacts[uz(k)];
-    resolve(c.ia, c.s, c.ib, c.t, contact_weights(wi, c.pinned), c.normal(), w.vn_pre[uz(k)], nullptr);
+  for_each_group(w, [&](int, int g) {
+    for (const ActiveContact* a = active_begin(w, g); a != active_end(w, g); ++a)
+      resolve(a->c.ia, a->c.s, a->c.ib, a->c.t, contact_weights(wi, a->c.pinned), a->c.normal(), a->vn_pre, nullptr);
   });
   const Weights tool_side{wi, wi, 0.0, 0.0};
   for (auto& wb : w.workers)

@@ -136,7 +136,6 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   constexpr std::size_t kContactsPerSegment = 12;
   contacts.reserve(kContactsPerSegment * G + 256);
   active.reserve(kContactsPerSegment * G + 256);
-  vn_pre.reserve(kContactsPerSegment * G + 256);
   contact_active.reserve(kContactsPerSegment * G + 256);
   aabb.resize(G);
   grow.resize(G);
@@ -161,7 +160,6 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   pairs.reserve(kPairsPerSegment * G + 256);
   chunks.reserve(kPairsPerSegment * G / uz(kPairChunk) + 1);
   cache.ref.resize(G);
-  cache.reach.assign(G, 0.0);
   cache.refresh.assign(G, 0);
   cache.refreshed.reserve(G);
   cache.fresh.reserve(kPairsPerSegment * G + 256);

@@ -77,9 +77,9 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, doubl
   // the next search have their closest points tracked (see impulse_positions).
   const double track_travel = 0.25 * (m.rest_length_m.empty() ? 0.0 : m.rest_length_m[0]) + 2.0 * reach_margin(m, dt_s);
   // A pair cache whose references are all the current positions (pair_cache.cpp) keeps only
-  // the pairs within D + q_a + q_b (q: each segment's listed reach, w.cache.reach).
+  // the pairs within D + q_a + q_b (q: each segment's listed reach, w.cache.ref[g].reach).
   const bool compact = w.cache.compact;
-  const auto& q = w.cache.reach;
+  auto q = [&](std::int32_t g) { return w.cache.ref[uz(g)].reach; };
   // Bounding spheres at the step's start, grown by the segments' reach.
   segment_spheres(m, st.x, w, [&](std::int64_t g, Eigen::Index) { return w.reach[uz(g)]; });
   for (auto& wb : w.workers) wb.contacts.clear(), wb.pairs.clear();
@@ -97,7 +97,7 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, doubl
     for (auto k = b; k < e; ++k) {
       const SegmentPair pr = w.pairs[uz(k)];
       if (spheres_apart(w, pr, D)) {
-        if (compact && !spheres_apart(w, pr, D + q[uz(pr.a)] + q[uz(pr.b)] - w.reach[uz(pr.a)] - w.reach[uz(pr.b)]))
+        if (compact && !spheres_apart(w, pr, D + q(pr.a) + q(pr.b) - w.reach[uz(pr.a)] - w.reach[uz(pr.b)]))
           listed.push_back(pr);
         continue;
       }
@@ -107,7 +107,7 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, doubl
       const double d2 = closest_params(st.x, ia, ib, cs, ct, delta);
       const double reach = w.reach[uz(pr.a)] + w.reach[uz(pr.b)];
       if (compact) {
-        const double lim = D + q[uz(pr.a)] + q[uz(pr.b)];
+        const double lim = D + q(pr.a) + q(pr.b);
         if (d2 < lim * lim) listed.push_back(pr);
       }
       const double keep = D + reach;

@@ -59,11 +59,11 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
       w.reach[uz(g)] = reach;
       bool refresh = !pc.valid;
       if (!refresh) {
-        const auto& r = pc.ref[uz(g)];
+        const auto& r = pc.ref[uz(g)].ends;
         const Eigen::Vector3d d0 = st.x.col(i) - Eigen::Vector3d(r[0], r[1], r[2]);
         const Eigen::Vector3d d1 = st.x.col(i + 1) - Eigen::Vector3d(r[3], r[4], r[5]);
         // disp + reach + slack <= q, squared; NaN refreshes too.
-        const double room = pc.reach[uz(g)] - reach - kSlack;
+        const double room = pc.ref[uz(g)].reach - reach - kSlack;
         refresh = !(room >= 0.0 && std::max(d0.squaredNorm(), d1.squaredNorm()) <= room * room);
       }
       pc.refresh[uz(g)] = refresh ? 1 : 0;
@@ -82,11 +82,13 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
         if (all) pc.refresh[uz(g)] = 1;
         if (pc.refresh[uz(g)] != 0) {
           const Eigen::Index i = m.seg_mass[uz(g)];
-          pc.ref[uz(g)] = {st.x(0, i), st.x(1, i), st.x(2, i), st.x(0, i + 1), st.x(1, i + 1), st.x(2, i + 1)};
-          pc.reach[uz(g)] = w.reach[uz(g)] + skin;
+          auto& ref = pc.ref[uz(g)];
+          ref.ends = {st.x(0, i), st.x(1, i), st.x(2, i), st.x(0, i + 1), st.x(1, i + 1), st.x(2, i + 1)};
+          ref.reach = w.reach[uz(g)] + skin;
+          ref.half = half_length(ref.ends.data());
         }
-        const double* r = pc.ref[uz(g)].data();
-        segment_box(w.aabb[uz(g)], r, r + 3, 0.5 * D + pc.reach[uz(g)]);
+        const double* r = pc.ref[uz(g)].ends.data();
+        segment_box(w.aabb[uz(g)], r, r + 3, 0.5 * D + pc.ref[uz(g)].reach);
       }
     }, 512);
   };
@@ -123,11 +125,13 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
     auto& list = w.workers[uz(worker)].pairs;
     for (auto k = b; k < e; ++k) {
       const SegmentPair p = fresh[uz(k)];
-      const double* ra = pc.ref[uz(p.a)].data();
-      const double* rb = pc.ref[uz(p.b)].data();
-      const double lim = D + pc.reach[uz(p.a)] + pc.reach[uz(p.b)];
-      // Bounding spheres first: most box pairs beyond lim go here.
-      const double reach = half_length(ra) + half_length(rb) + lim;
+      const auto& A = pc.ref[uz(p.a)];
+      const auto& B = pc.ref[uz(p.b)];
+      const double* ra = A.ends.data();
+      const double* rb = B.ends.data();
+      const double lim = D + A.reach + B.reach;
+      // Bounding spheres first.
+      const double reach = A.half + B.half + lim;
       double c2 = 0.0;
       for (int j = 0; j < 3; ++j) {
         const double dc = 0.5 * (ra[j] + ra[j + 3] - rb[j] - rb[j + 3]);

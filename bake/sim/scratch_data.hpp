@@ -63,6 +63,14 @@ struct Contact {
 };
 static_assert(sizeof(Contact) == 32);
 
+/// An active noodle contact of the impulse model's current substep: a copy of the contact (its
+/// pins set), its approach speed before the response, and where it is in Impl::contacts.
+struct ActiveContact {
+  Contact c;
+  double vn_pre = 0.0;    ///< m/s, n . (v_a - v_b) before this substep's response
+  std::int32_t k = 0;     ///< index in Impl::contacts
+};
+
 /// Solve groups of the impulse model's noodle contacts: kContactSlabs slabs of the pan along x
 /// (contacts whose four masses lie in one slab), the kContactSlabs - 1 boundaries between them
 /// (masses in two neighbouring slabs), and one group for the rest.
@@ -113,8 +121,14 @@ struct GridScratch {
 /// was when last refreshed) and a reach q (its contact reach then, plus the skin); every pair not
 /// in the list has reference axes at least D + q_a + q_b apart.
 struct PairCache {
-  std::vector<std::array<double, 6>> ref;  ///< [G] m, the segment's two ends when refreshed
-  std::vector<double> reach;               ///< [G] m, q: contact reach when refreshed + skin
+  /// A segment as last refreshed, in one cache line (the filter of fresh pairs reads both
+  /// segments' at random).
+  struct alignas(64) Ref {
+    std::array<double, 6> ends{};  ///< m, its two ends
+    double reach = 0.0;            ///< m, q: its contact reach then + the skin
+    double half = 0.0;             ///< m, half its length then
+  };
+  std::vector<Ref> ref;                    ///< [G]
   std::vector<std::uint8_t> refresh;       ///< [G] 1: refreshed by the current query
   std::vector<std::int32_t> refreshed;     ///< the segments refreshed by it, ascending
   std::vector<SegmentPair> fresh;          ///< their pairs
@@ -188,10 +202,9 @@ struct Scratch::Impl {
   std::vector<Contact> contacts;       ///< the noodle contacts being solved, by group, each
                                        ///< group in pair order
   std::array<std::int64_t, kContactGroups + 1> contact_group{};  ///< first contact of each group
-  std::vector<std::int32_t> active;    ///< per group, from its first contact: the contacts the
-                                       ///< first position pass of this substep acted on
-  std::vector<double> vn_pre;          ///< [contacts] m/s, n . (v_a - v_b) of an active contact
-                                       ///< before this substep's response
+  std::vector<ActiveContact> active;   ///< per group, from its first contact's index: the
+                                       ///< contacts the position passes of this substep acted
+                                       ///< on, in the order they became active
   std::vector<std::uint8_t> contact_active;  ///< [contacts] 1: closer than D in this substep
   /// How many, per group; one cache line each: the groups' workers count at the same time.
   struct alignas(64) GroupCount {

@@ -95,7 +95,7 @@ TEST_CASE("step does not grow any buffer after warm-up", "[step][allocation]") {
                                   w.oversize_pairs.capacity(), w.grid.entries.capacity(), w.grid.cell_begin.capacity(),
                                   w.grid.oversize.capacity(), w.aabb.capacity(), w.contacts.capacity(), w.active.capacity(),
                                   w.cache.fresh.capacity(), w.cache.refreshed.capacity(), w.cache.runs.capacity(),
-                                  w.chunks.capacity(), w.vn_pre.capacity(), w.contact_active.capacity()};
+                                  w.chunks.capacity(), w.contact_active.capacity()};
     for (auto& wb : w.workers) {
       c.push_back(wb.pairs.capacity());
       c.push_back(wb.contacts.capacity());
