@@ -168,7 +168,11 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
   for (auto& wb : w.workers) wb.hist.fill(0);
   w.pool.run(m.masses, [&](int worker, std::int64_t b, std::int64_t e) {
     auto& hist = w.workers[uz(worker)].hist;
-    for (auto i = b; i < e; ++i) ++hist[uz(bin(i))];
+    for (auto i = b; i < e; ++i) {
+      const int k = bin(i);
+      w.mass_bin[uz(i)] = static_cast<std::uint8_t>(k);  // kept: group_of reads four per contact
+      ++hist[uz(k)];
+    }
   }, 4096);
   std::array<std::uint8_t, kBins> slab_of_bin{};
   std::int64_t before = 0;
@@ -177,7 +181,8 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
         std::min<std::int64_t>(kContactSlabs - 1, before * kContactSlabs / std::max<std::int64_t>(m.masses, 1)));
     for (const auto& wb : w.workers) before += wb.hist[uz(k)];
   }
-  auto slab = [&](Eigen::Index i) { return static_cast<int>(slab_of_bin[uz(bin(i))]); };
+  static_assert(kBins <= 256);
+  auto slab = [&](Eigen::Index i) { return static_cast<int>(slab_of_bin[w.mass_bin[uz(i)]]); };
   auto group_of = [&](const Contact& c) {
     const Eigen::Index ia = c.ia;
     const Eigen::Index ib = c.ib;

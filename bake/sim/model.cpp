@@ -137,6 +137,7 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   contacts.reserve(kContactsPerSegment * G + 256);
   active.reserve(kContactsPerSegment * G + 256);
   contact_active.reserve(kContactsPerSegment * G + 256);
+  mass_bin.assign(uz(P), 0);
   aabb.resize(G);
   grow.resize(G);
   sphere.resize(G);
@@ -153,6 +154,7 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   const std::size_t T = uz(pool.size());
   for (auto& wb : workers) {
     wb.pairs.reserve(std::max<std::size_t>(kPairsPerSegment * G, 4096));
+    wb.pairs_tmp.reserve(wb.pairs.capacity());
     wb.segments.reserve(G / T + 1);
     wb.contacts.reserve(std::max<std::size_t>(kContactsPerSegment * G, 4096));
     wb.tool_contacts.reserve(std::max<std::size_t>(G * uz(model.tools) / uz(pool.size()), 64));

@@ -96,16 +96,17 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, doubl
     out.pairs_begin = static_cast<std::int64_t>(listed.size());
     for (auto k = b; k < e; ++k) {
       const SegmentPair pr = w.pairs[uz(k)];
-      if (spheres_apart(w, pr, D)) {
-        if (compact && !spheres_apart(w, pr, D + q(pr.a) + q(pr.b) - w.reach[uz(pr.a)] - w.reach[uz(pr.b)]))
-          listed.push_back(pr);
+      const SegmentSphere& sa = w.sphere[uz(pr.a)];
+      const SegmentSphere& sb = w.sphere[uz(pr.b)];
+      if (spheres_apart(sa, sb, D)) {
+        if (compact && !spheres_apart(sa, sb, D + q(pr.a) + q(pr.b) - sa.reach - sb.reach)) listed.push_back(pr);
         continue;
       }
-      const Eigen::Index ia = m.seg_mass[uz(pr.a)];
-      const Eigen::Index ib = m.seg_mass[uz(pr.b)];
+      const Eigen::Index ia = sa.mass;
+      const Eigen::Index ib = sb.mass;
       double cs = 0.0, ct = 0.0, delta[3];
       const double d2 = closest_params(st.x, ia, ib, cs, ct, delta);
-      const double reach = w.reach[uz(pr.a)] + w.reach[uz(pr.b)];
+      const double reach = sa.reach + sb.reach;
       if (compact) {
         const double lim = D + q(pr.a) + q(pr.b);
         if (d2 < lim * lim) listed.push_back(pr);
@@ -128,7 +129,7 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, doubl
         n = safe_normal(n, dist, da.cross(db));
       }
       c.n = n.cast<float>();
-      c.tracked = reach > track_travel || (w.near_tool[uz(pr.a)] | w.near_tool[uz(pr.b)]) != 0;
+      c.tracked = reach > track_travel || (sa.near_tool | sb.near_tool) != 0;
       list.push_back(c);
     }
     out.contacts_end = static_cast<std::int64_t>(list.size());

@@ -17,6 +17,8 @@
 // D + r_a + r_b, in pair order: the contacts, and so the trajectories, are bit-identical to
 // querying the whole pile every time, whatever the list holds and whatever the thread count.
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <iterator>
 
@@ -33,6 +35,41 @@ constexpr double kSlack = 1e-9;
 // More than this share of segments to refresh: the whole pile is queried (one grid query, and
 // the narrow phase compacts the list) instead of refreshing them one by one and merging.
 constexpr std::int64_t kFullShareDen = 2;
+
+}  // namespace
+
+void sort_pairs(std::vector<SegmentPair>& v, std::vector<SegmentPair>& tmp, std::int64_t segments) {
+  const std::size_t n = v.size();
+  if (n < 1024) {
+    std::sort(v.begin(), v.end());
+    return;
+  }
+  tmp.resize(n);
+  const int bytes = (static_cast<int>(std::bit_width(static_cast<std::uint64_t>(std::max<std::int64_t>(segments, 1)))) + 7) / 8;
+  SegmentPair* src = v.data();
+  SegmentPair* dst = tmp.data();
+  for (int field = 0; field < 2; ++field) {
+    for (int byte = 0; byte < bytes; ++byte) {
+      const int shift = 8 * byte;
+      auto digit = [&](const SegmentPair& p) {
+        return (static_cast<std::uint32_t>(field == 0 ? p.b : p.a) >> shift) & 0xffu;
+      };
+      std::array<std::size_t, 256> offset{};
+      for (std::size_t i = 0; i < n; ++i) ++offset[digit(src[i])];
+      std::size_t sum = 0;
+      for (auto& o : offset) {
+        const std::size_t c = o;
+        o = sum;
+        sum += c;
+      }
+      for (std::size_t i = 0; i < n; ++i) dst[offset[digit(src[i])]++] = src[i];
+      std::swap(src, dst);
+    }
+  }
+  // An even number of passes: the result is back in v.
+}
+
+namespace {
 
 inline double half_length(const double* r) {
   const double dx = r[3] - r[0], dy = r[4] - r[1], dz = r[5] - r[2];
@@ -143,7 +180,7 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
     }
   }, 256);
   w.pool.run(w.pool.size(), [&](int, std::int64_t b, std::int64_t e) {
-    for (auto k = b; k < e; ++k) std::sort(w.workers[uz(k)].pairs.begin(), w.workers[uz(k)].pairs.end());
+    for (auto k = b; k < e; ++k) sort_pairs(w.workers[uz(k)].pairs, w.workers[uz(k)].pairs_tmp, G);
   }, 1);
   // The workers' sorted runs, merged pairwise into pair order.
   fresh.clear();

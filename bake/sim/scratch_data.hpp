@@ -98,6 +98,17 @@ struct CellEntry {
   std::array<std::int32_t, 3> lo{};  ///< the segment's lower cell
 };
 
+/// One segment as a pass over pairs reads it (segment_spheres), in one cache line (a pair's
+/// second segment is read at random): a bounding sphere at the positions the pass works on, and
+/// the segment's first mass, contact reach (Impl::reach) and tool flag (Impl::near_tool).
+struct alignas(64) SegmentSphere {
+  std::array<double, 3> c{};  ///< m, midpoint
+  double r = 0.0;             ///< m, half the length plus the pass's extra
+  double reach = 0.0;         ///< m
+  std::int32_t mass = 0;      ///< first mass (masses mass, mass + 1)
+  std::uint8_t near_tool = 0;
+};
+
 /// Dense uniform-grid buffers (broadphase_grid), rebuilt for each query.
 struct GridScratch {
   std::vector<std::array<std::int32_t, 6>> range;  ///< [G] cell range lo xyz, hi xyz (inclusive)
@@ -155,6 +166,7 @@ struct ChunkOut {
 /// Per-worker outputs, merged in worker order.
 struct WorkerBuffers {
   std::vector<SegmentPair> pairs;
+  std::vector<SegmentPair> pairs_tmp;  ///< scratch of the pair cache's radix sort
   std::vector<std::int32_t> segments;
   std::vector<Contact> contacts;
   std::vector<ToolContact> tool_contacts;
@@ -190,9 +202,7 @@ struct Scratch::Impl {
 
   std::vector<Aabb> aabb;              ///< [G]
   std::vector<double> grow;            ///< [G] m, how far each box was grown (compute_aabbs)
-  /// Per-segment bounding spheres of one substep: midpoint at x_prev (xyz), radius (half the
-  /// length) plus how far the segment's masses move this substep, m. [G x 4]
-  std::vector<std::array<double, 4>> sphere;
+  std::vector<SegmentSphere> sphere;   ///< [G] segment_spheres
   GridScratch grid;
   std::vector<WorkerBuffers> workers;  ///< [threads]
   std::vector<SegmentPair> pairs;      ///< candidate pairs, sorted
@@ -206,6 +216,7 @@ struct Scratch::Impl {
                                        ///< contacts the position passes of this substep acted
                                        ///< on, in the order they became active
   std::vector<std::uint8_t> contact_active;  ///< [contacts] 1: closer than D in this substep
+  std::vector<std::uint8_t> mass_bin;  ///< [P] group_contacts: each mass's histogram bin along x
   /// How many, per group; one cache line each: the groups' workers count at the same time.
   struct alignas(64) GroupCount {
     std::int64_t n = 0;

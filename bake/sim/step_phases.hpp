@@ -80,29 +80,39 @@ void find_candidate_pairs(const Model& model, const State& state, Scratch::Impl&
 /// The pair cache's skin for a pile at rest or stirred, m (D/8; measured on 200 x 24 against
 /// D/16 and D/4: the sum of broad and narrow phase was 2-4 % lower).
 double pair_cache_skin(const Model& model);
+/// Sorts `v` (pairs of segments below `segments`) into pair order: an LSD radix sort over the
+/// bytes the indices use, b's then a's (std::sort for short lists). `tmp` is scratch.
+void sort_pairs(std::vector<SegmentPair>& v, std::vector<SegmentPair>& tmp, std::int64_t segments);
 /// Dispatches on the model's broad phase.
 void find_pairs(const Model& model, Scratch::Impl& w, std::vector<SegmentPair>& out);
 
 // ---- narrow phase (narrowphase.cpp) ----
 /// w.sphere[g]: the midpoint of segment g at positions `x` and half its length plus
-/// `extra(g, i)` (i its first mass), m: a bound that rejects far pairs before closest points.
+/// `extra(g, i)` (i its first mass), m: a bound that rejects far pairs before closest points;
+/// with the segment's first mass, w.reach[g] and w.near_tool[g] beside it.
 template <class Extra>
 void segment_spheres(const Model& model, const Eigen::Matrix3Xd& x, Scratch::Impl& w, Extra&& extra) {
   w.pool.run(model.segments, [&](int, std::int64_t b, std::int64_t e) {
     for (auto g = b; g < e; ++g) {
       const Eigen::Index i = model.seg_mass[uz(g)];
       const Eigen::Vector3d mid = 0.5 * (x.col(i) + x.col(i + 1));
-      w.sphere[uz(g)] = {mid.x(), mid.y(), mid.z(), 0.5 * (x.col(i + 1) - x.col(i)).norm() + extra(g, i)};
+      SegmentSphere& s = w.sphere[uz(g)];
+      s.c = {mid.x(), mid.y(), mid.z()};
+      s.r = 0.5 * (x.col(i + 1) - x.col(i)).norm() + extra(g, i);
+      s.reach = w.reach[uz(g)];
+      s.mass = static_cast<std::int32_t>(i);
+      s.near_tool = w.near_tool[uz(g)];
     }
   }, 512);
 }
 /// True when the spheres of the pair's segments (w.sphere) are more than `gap` apart.
-inline bool spheres_apart(const Scratch::Impl& w, SegmentPair p, double gap) {
-  const auto& sa = w.sphere[uz(p.a)];
-  const auto& sb = w.sphere[uz(p.b)];
-  const double reach = sa[3] + sb[3] + gap;
-  const double dx = sa[0] - sb[0], dy = sa[1] - sb[1], dz = sa[2] - sb[2];
+inline bool spheres_apart(const SegmentSphere& sa, const SegmentSphere& sb, double gap) {
+  const double reach = sa.r + sb.r + gap;
+  const double dx = sa.c[0] - sb.c[0], dy = sa.c[1] - sb.c[1], dz = sa.c[2] - sb.c[2];
   return dx * dx + dy * dy + dz * dz >= reach * reach;
+}
+inline bool spheres_apart(const Scratch::Impl& w, SegmentPair p, double gap) {
+  return spheres_apart(w.sphere[uz(p.a)], w.sphere[uz(p.b)], gap);
 }
 
 /// Closest points of every candidate pair (w.pairs) and of every segment near a tool, at the

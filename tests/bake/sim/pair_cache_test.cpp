@@ -92,3 +92,23 @@ TEST_CASE("a fresh pair cache or another thread count steps the same", "[pair_ca
   CHECK(state_hash(st) == state_hash(fresh_st));
   CHECK(state_hash(st) == state_hash(four_st));
 }
+
+TEST_CASE("sort_pairs puts pairs in pair order for any segment count", "[pair_cache]") {
+  std::uint64_t r = 12345;
+  auto next = [&r] { return r = r * 6364136223846793005ULL + 1442695040888963407ULL; };
+  for (std::int64_t segments : {2LL, 300LL, 40000LL, 70000LL, 20000000LL}) {
+    for (std::size_t n : {std::size_t{10}, std::size_t{1023}, std::size_t{1024}, std::size_t{5000}, std::size_t{100000}}) {
+      std::vector<SegmentPair> v(n), tmp;
+      for (auto& p : v) {
+        auto a = static_cast<std::int32_t>((next() >> 33) % static_cast<std::uint64_t>(segments));
+        auto b = static_cast<std::int32_t>((next() >> 33) % static_cast<std::uint64_t>(segments));
+        p = {std::min(a, b), std::max(a, b)};
+      }
+      auto expected = v;
+      std::sort(expected.begin(), expected.end());
+      sort_pairs(v, tmp, segments);
+      INFO(segments << " segments, " << n << " pairs");
+      REQUIRE(v == expected);
+    }
+  }
+}

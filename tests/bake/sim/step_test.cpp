@@ -98,6 +98,7 @@ TEST_CASE("step does not grow any buffer after warm-up", "[step][allocation]") {
                                   w.chunks.capacity(), w.contact_active.capacity()};
     for (auto& wb : w.workers) {
       c.push_back(wb.pairs.capacity());
+      c.push_back(wb.pairs_tmp.capacity());
       c.push_back(wb.contacts.capacity());
       c.push_back(wb.tool_contacts.capacity());
     }
