@@ -56,6 +56,30 @@ TEST_CASE("1, 2 and 4 threads give bit-identical states and stats", "[step][dete
   CHECK(contacts > 0);  // the run exercised contacts
 }
 
+TEST_CASE("chunked phases: 1, 2 and 3 threads agree on a pile of many chunks", "[step][determinism]") {
+  // Enough candidate pairs for many chunks (ThreadPool::run_chunks hands them to whichever
+  // worker is free), so chunk outputs really come from different workers and are merged by
+  // chunk index; three workers split the slabs unevenly too.
+  ModelSpec spec = test::stirred_scene(150, 16);
+  spec.placement.radius_fraction = 0.3;
+  auto m = compile_model(spec);
+  std::vector<std::uint64_t> hashes;
+  std::size_t most_pairs = 0;
+  for (int threads : {1, 2, 3}) {
+    State st = initial_state(*m);
+    Scratch scratch(*m, threads);
+    Stats stats;
+    for (int k = 0; k < 120; ++k) {
+      step(*m, st, scratch, stats);
+      most_pairs = std::max(most_pairs, scratch.impl().pairs.size());
+    }
+    hashes.push_back(state_hash(st));
+  }
+  CHECK(most_pairs > 3 * static_cast<std::size_t>(kPairChunk));
+  CHECK(hashes[0] == hashes[1]);
+  CHECK(hashes[0] == hashes[2]);
+}
+
 TEST_CASE("the same seed gives the same hash and another seed another", "[step][determinism]") {
   const ModelSpec a = test::stirred_scene(10, 6, 21);
   const ModelSpec b = test::stirred_scene(10, 6, 22);
