@@ -147,7 +147,8 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
   // Slabs along x holding equal shares of the masses: a histogram of the masses' x over the
   // pile's extent, cut at its quantiles. Integer counts and exact min/max only, so the slabs
   // are the same for every thread count.
-  constexpr int kBins = 256;
+  constexpr int kBins = 256;  // a bin fits the byte each mass keeps (w.mass_bin)
+  static_assert(kBins <= 256);
   for (auto& wb : w.workers) {
     wb.lo = std::numeric_limits<double>::infinity();
     wb.hi = -wb.lo;
@@ -181,7 +182,6 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
         std::min<std::int64_t>(kContactSlabs - 1, before * kContactSlabs / std::max<std::int64_t>(m.masses, 1)));
     for (const auto& wb : w.workers) before += wb.hist[uz(k)];
   }
-  static_assert(kBins <= 256);
   auto slab = [&](Eigen::Index i) { return static_cast<int>(slab_of_bin[w.mass_bin[uz(i)]]); };
   auto group_of = [&](const Contact& c) {
     const Eigen::Index ia = c.ia;

@@ -56,8 +56,9 @@ void pan_contact(const Model& m, State& st, Scratch::Impl& w) {
       if (flags & kFloor)
         bounce(st.v.col(i), v_in, Eigen::Vector3d::UnitZ(), pan.floor_restitution, pan.floor_friction, thr);
       if (flags & kWall) {
-        const double rho_in = std::sqrt(st.x(0, i) * st.x(0, i) + st.x(1, i) * st.x(1, i));
-        const Eigen::Vector3d n(-st.x(0, i) / rho_in, -st.x(1, i) / rho_in, 0.0);
+        // The radius again after the projection (the normal where the mass now is).
+        const double rho_now = std::sqrt(st.x(0, i) * st.x(0, i) + st.x(1, i) * st.x(1, i));
+        const Eigen::Vector3d n(-st.x(0, i) / rho_now, -st.x(1, i) / rho_now, 0.0);
         bounce(st.v.col(i), v_in, n, pan.wall_restitution, pan.wall_friction, thr);
       }
     }

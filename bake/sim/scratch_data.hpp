@@ -174,7 +174,6 @@ struct WorkerBuffers {
   bool flag = true;        ///< boolean reductions
   double lo = 0.0, hi = 0.0;                        ///< min / max reductions
   std::array<std::int64_t, 256> hist{};             ///< histogram reductions (group_contacts)
-  std::array<std::int64_t, kContactGroups> group_count{};  ///< contacts per solve group, then offsets
 };
 
 struct Scratch::Impl {

@@ -4,8 +4,8 @@
 /// into fixed contiguous index ranges, one per worker, in worker order, so each phase's
 /// per-worker outputs can be merged in worker order; `run_chunks` hands out fixed chunks to
 /// whichever worker is free, and its callers merge by chunk index. Either way every thread
-/// count gives the same result. Worker 0 is the calling thread. Idle workers spin for a moment before they
-/// block, so that a step's many short phases do not each pay for waking a thread.
+/// count gives the same result. Worker 0 is the calling thread. Idle workers spin for a moment
+/// before they block, so that a step's many short phases do not each pay for waking a thread.
 
 #include <atomic>
 #include <cstdint>
