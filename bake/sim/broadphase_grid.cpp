@@ -159,17 +159,15 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
   }
 
   // 3. Queries, pairs a < b, each from its owner cell. Segment a tests only segments above it,
-  // so low segments cost more: chunks of segments are dealt to the workers in turn (balanced)
-  // and their pairs concatenated in chunk order (the same list for every thread count).
+  // so low segments cost more: chunks of segments go to whichever worker is free (balanced) and
+  // their pairs are concatenated in chunk order (the same list for every thread count).
   constexpr std::int32_t kChunk = 64;
-  const std::int32_t chunks = (G + kChunk - 1) / kChunk;
-  gs.chunk_pairs.resize(uz(chunks));
+  gs.chunk_pairs.resize(uz((G + kChunk - 1) / kChunk));
   for (auto& wb : w.workers) wb.pairs.clear();
-  w.pool.run_dealt(chunks, [&](int worker, std::int64_t chunk) {
+  w.pool.run_chunks(G, kChunk, [&](int worker, std::int64_t chunk, std::int64_t b, std::int64_t e) {
     auto& list = w.workers[uz(worker)].pairs;
     const std::size_t chunk_first = list.size();
-    const auto a0 = static_cast<std::int32_t>(chunk) * kChunk;
-    for (std::int32_t a = a0; a < std::min(G, a0 + kChunk); ++a) {
+    for (auto a = static_cast<std::int32_t>(b); a < e; ++a) {
       const auto& ra = gs.range[uz(a)];
       if (ra[3] < ra[0]) continue;
       const Aabb& A = w.aabb[uz(a)];
@@ -193,7 +191,7 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
       }
     }
     gs.chunk_pairs[uz(chunk)] = {worker, static_cast<std::int64_t>(chunk_first), static_cast<std::int64_t>(list.size())};
-  }, 8);
+  }, 512);
 
   out.clear();
   for (const auto& cp : gs.chunk_pairs) {

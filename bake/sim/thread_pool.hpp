@@ -41,24 +41,6 @@ class ThreadPool {
     dispatch(trampoline, &fn, n);
   }
 
-  /// Calls `fn(worker, item)` for every item in [0, n), dealing items to the workers in turn
-  /// (worker w gets w, w + size(), ...): balanced when the cost falls along the range. Below
-  /// `min_items` everything runs on the caller. The caller must not depend on which worker ran
-  /// an item, only on `worker` to pick its own output buffer.
-  template <class F>
-  void run_dealt(std::int64_t n, F&& fn, std::int64_t min_items = 2) {
-    if (n <= 0) return;
-    const std::int64_t T = threads_;
-    if (threads_ == 1 || (!force_parallel_ && n < min_items * T) || n < T) {
-      for (std::int64_t i = 0; i < n; ++i) fn(0, i);
-      return;
-    }
-    run(T, [&](int worker, std::int64_t b, std::int64_t e) {
-      for (auto start = b; start < e; ++start)
-        for (auto i = start; i < n; i += T) fn(worker, i);
-    }, 1);
-  }
-
   /// Calls `fn(worker, chunk, begin, end)` for every chunk [chunk * size, min(n, (chunk + 1) *
   /// size)) of [0, n), each taken by whichever worker is free next: balanced when items differ
   /// in cost or the cores in speed. Below `min_per_worker` items per worker everything runs on
