@@ -14,6 +14,7 @@ add_library(np_sim
   broadphase_grid.cpp
   pair_cache.cpp
   narrowphase.cpp
+  closest_batch.cpp
   contact_impulse.cpp
   contact_thesis.cpp
   pan.cpp

@@ -4,6 +4,7 @@
 // Normals come from the substep's start, so a contact holds even when the predicted positions
 // have already passed through each other (a speculative contact: no tunnelling).
 #include <algorithm>
+#include <array>
 
 #include <Eigen/Geometry>
 
@@ -94,43 +95,63 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, doubl
     out.worker = worker;
     out.contacts_begin = static_cast<std::int64_t>(list.size());
     out.pairs_begin = static_cast<std::int64_t>(listed.size());
-    for (auto k = b; k < e; ++k) {
-      const SegmentPair pr = w.pairs[uz(k)];
-      const SegmentSphere& sa = w.sphere[uz(pr.a)];
-      const SegmentSphere& sb = w.sphere[uz(pr.b)];
-      if (spheres_apart(sa, sb, D)) {
-        if (compact && !spheres_apart(sa, sb, D + q(pr.a) + q(pr.b) - sa.reach - sb.reach)) listed.push_back(pr);
-        continue;
+    // Pairs go through in batches: the closest points of a batch are found together
+    // (closest_params_batch), then each pair is kept or dropped in pair order as before.
+    ClosestBatch batch;
+    std::array<SegmentPair, kClosestBatch> batch_pair;
+    std::array<bool, kClosestBatch> apart{};  // listed by the sphere test alone (compact)
+    for (auto k = b; k < e;) {
+      batch.n = 0;
+      for (; k < e && batch.n < kClosestBatch; ++k) {
+        const SegmentPair pr = w.pairs[uz(k)];
+        const SegmentSphere& sa = w.sphere[uz(pr.a)];
+        const SegmentSphere& sb = w.sphere[uz(pr.b)];
+        const bool far = spheres_apart(sa, sb, D);
+        if (far && !(compact && !spheres_apart(sa, sb, D + q(pr.a) + q(pr.b) - sa.reach - sb.reach))) continue;
+        const auto j = uz(batch.n++);
+        batch_pair[j] = pr;
+        apart[j] = far;
+        batch.a[j] = st.x.data() + 3 * sa.mass;
+        batch.b[j] = st.x.data() + 3 * sb.mass;
       }
-      const Eigen::Index ia = sa.mass;
-      const Eigen::Index ib = sb.mass;
-      double cs = 0.0, ct = 0.0, delta[3];
-      const double d2 = closest_params(st.x, ia, ib, cs, ct, delta);
-      const double reach = sa.reach + sb.reach;
-      if (compact) {
-        const double lim = D + q(pr.a) + q(pr.b);
-        if (d2 < lim * lim) listed.push_back(pr);
+      closest_params_batch(batch);
+      for (std::size_t j = 0; j < uz(batch.n); ++j) {
+        const SegmentPair pr = batch_pair[j];
+        if (apart[j]) {
+          listed.push_back(pr);
+          continue;
+        }
+        const SegmentSphere& sa = w.sphere[uz(pr.a)];
+        const SegmentSphere& sb = w.sphere[uz(pr.b)];
+        const Eigen::Index ia = sa.mass;
+        const Eigen::Index ib = sb.mass;
+        const double d2 = batch.d2[j];
+        const double reach = sa.reach + sb.reach;
+        if (compact) {
+          const double lim = D + q(pr.a) + q(pr.b);
+          if (d2 < lim * lim) listed.push_back(pr);
+        }
+        const double keep = D + reach;
+        if (d2 >= keep * keep) continue;
+        const double dist = std::sqrt(d2);
+        Contact c;
+        c.ia = static_cast<std::int32_t>(ia);
+        c.ib = static_cast<std::int32_t>(ib);
+        c.s = static_cast<float>(batch.s[j]);
+        c.t = static_cast<float>(batch.t[j]);
+        Eigen::Vector3d n(batch.delta[0][j], batch.delta[1][j], batch.delta[2][j]);
+        if (dist > 1e-12) {
+          n /= dist;
+        } else {
+          // Axes that touch exactly: the normal of the two directions, else up.
+          const Eigen::Vector3d da = st.x.col(ia + 1) - st.x.col(ia);
+          const Eigen::Vector3d db = st.x.col(ib + 1) - st.x.col(ib);
+          n = safe_normal(n, dist, da.cross(db));
+        }
+        c.n = n.cast<float>();
+        c.tracked = reach > track_travel || (sa.near_tool | sb.near_tool) != 0;
+        list.push_back(c);
       }
-      const double keep = D + reach;
-      if (d2 >= keep * keep) continue;
-      const double dist = std::sqrt(d2);
-      Contact c;
-      c.ia = static_cast<std::int32_t>(ia);
-      c.ib = static_cast<std::int32_t>(ib);
-      c.s = static_cast<float>(cs);
-      c.t = static_cast<float>(ct);
-      Eigen::Vector3d n(delta[0], delta[1], delta[2]);
-      if (dist > 1e-12) {
-        n /= dist;
-      } else {
-        // Axes that touch exactly: the normal of the two directions, else up.
-        const Eigen::Vector3d da = st.x.col(ia + 1) - st.x.col(ia);
-        const Eigen::Vector3d db = st.x.col(ib + 1) - st.x.col(ib);
-        n = safe_normal(n, dist, da.cross(db));
-      }
-      c.n = n.cast<float>();
-      c.tracked = reach > track_travel || (sa.near_tool | sb.near_tool) != 0;
-      list.push_back(c);
     }
     out.contacts_end = static_cast<std::int64_t>(list.size());
     out.pairs_end = static_cast<std::int64_t>(listed.size());

@@ -160,23 +160,35 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
   w.pool.run_chunks(static_cast<std::int64_t>(fresh.size()), kPairChunk, [&](int worker, std::int64_t, std::int64_t b,
                                                                                std::int64_t e) {
     auto& list = w.workers[uz(worker)].pairs;
-    for (auto k = b; k < e; ++k) {
-      const SegmentPair p = fresh[uz(k)];
-      const auto& A = pc.ref[uz(p.a)];
-      const auto& B = pc.ref[uz(p.b)];
-      const double* ra = A.ends.data();
-      const double* rb = B.ends.data();
-      const double lim = D + A.reach + B.reach;
-      // Bounding spheres first.
-      const double reach = A.half + B.half + lim;
-      double c2 = 0.0;
-      for (int j = 0; j < 3; ++j) {
-        const double dc = 0.5 * (ra[j] + ra[j + 3] - rb[j] - rb[j + 3]);
-        c2 += dc * dc;
+    // Bounding spheres first; the closest points of the pairs they leave, a batch at a time.
+    ClosestBatch batch;
+    std::array<SegmentPair, kClosestBatch> batch_pair;
+    std::array<double, kClosestBatch> batch_lim;
+    for (auto k = b; k < e;) {
+      batch.n = 0;
+      for (; k < e && batch.n < kClosestBatch; ++k) {
+        const SegmentPair p = fresh[uz(k)];
+        const auto& A = pc.ref[uz(p.a)];
+        const auto& B = pc.ref[uz(p.b)];
+        const double* ra = A.ends.data();
+        const double* rb = B.ends.data();
+        const double lim = D + A.reach + B.reach;
+        const double reach = A.half + B.half + lim;
+        double c2 = 0.0;
+        for (int j = 0; j < 3; ++j) {
+          const double dc = 0.5 * (ra[j] + ra[j + 3] - rb[j] - rb[j + 3]);
+          c2 += dc * dc;
+        }
+        if (c2 >= reach * reach) continue;
+        const auto j = uz(batch.n++);
+        batch_pair[j] = p;
+        batch_lim[j] = lim;
+        batch.a[j] = ra;
+        batch.b[j] = rb;
       }
-      if (c2 >= reach * reach) continue;
-      double s = 0.0, t = 0.0, delta[3];
-      if (closest_params(ra, ra + 3, rb, rb + 3, s, t, delta) < lim * lim) list.push_back(p);
+      closest_params_batch(batch);
+      for (std::size_t j = 0; j < uz(batch.n); ++j)
+        if (batch.d2[j] < batch_lim[j] * batch_lim[j]) list.push_back(batch_pair[j]);
     }
   }, 256);
   w.pool.run(w.pool.size(), [&](int, std::int64_t b, std::int64_t e) {

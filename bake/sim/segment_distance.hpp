@@ -60,6 +60,22 @@ inline double closest_params(const double* p0, const double* p1, const double* q
   return delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
 }
 
+/// Closest-point problems solved together (closest_params_batch): up to kClosestBatch pairs of
+/// segments, each given by six contiguous doubles (its two ends, as in a 3 x N point matrix).
+constexpr int kClosestBatch = 64;
+struct ClosestBatch {
+  const double* a[kClosestBatch];  ///< in: the first segment's ends
+  const double* b[kClosestBatch];  ///< in: the second segment's
+  int n = 0;                       ///< in: how many
+  double s[kClosestBatch];         ///< out: as closest_params
+  double t[kClosestBatch];
+  double d2[kClosestBatch];        ///< out: squared distance
+  double delta[3][kClosestBatch];  ///< out: p - q, per coordinate
+};
+static_assert(kClosestBatch % 4 == 0);
+/// closest_params for every problem of `batch`, bit for bit, four at a time (SIMD).
+void closest_params_batch(ClosestBatch& batch);
+
 /// Squared closest distance of segments i and j of a 3 x N point matrix (masses i, i+1 and
 /// j, j+1), with the parameters.
 inline double closest_params(const Eigen::Matrix3Xd& x, Eigen::Index i, Eigen::Index j, double& s, double& t,
