@@ -8,10 +8,16 @@
 // few segments only (the pair cache's refreshes): the grid then lists just their boxes, and
 // every segment walks its own cells in it.
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "bake/sim/step_phases.hpp"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace np::sim {
 namespace {
@@ -87,6 +93,66 @@ void for_cells_of(const GridScratch& gs, const std::array<std::int32_t, 6>& r, F
       const std::int64_t row = (std::int64_t(z) * ny + y) * nx;
       for (std::int32_t x = r[0]; x <= r[3]; ++x) f(row + x, x, y, z);
     }
+}
+
+typedef double V4 __attribute__((vector_size(32)));
+typedef std::int32_t I4 __attribute__((vector_size(16)));
+
+// broadphase_grid_of's walk for segment c (box C): its pairs with the queries listed in its
+// cells, each pair from its owner cell (the cell both boxes start in, per axis the later of the
+// two lower cells), a pair of two queries from the lower one's walk; appended to `out` in cell
+// order, each cell's entries in order. Four entries at a time: the box, owner and segment tests
+// as lane masks (the outcomes are unpredictable; branches on them mispredicted).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void walk_queries(const Model& m, const GridScratch& gs, const Aabb& C, std::int32_t c, bool c_query,
+                  std::vector<SegmentPair>& out) {
+  const auto& col = gs.query;
+  const auto& rc = gs.range[uz(c)];
+  const V4 clo0 = C.lo[0] - V4{}, clo1 = C.lo[1] - V4{}, clo2 = C.lo[2] - V4{};
+  const V4 chi0 = C.hi[0] - V4{}, chi1 = C.hi[1] - V4{}, chi2 = C.hi[2] - V4{};
+  const I4 lane = {0, 1, 2, 3};
+  const I4 r0 = rc[0] - I4{}, r1 = rc[1] - I4{}, r2 = rc[2] - I4{};
+  const I4 self = c - I4{};
+  const I4 below = c_query ? I4{-1, -1, -1, -1} : I4{};  // lanes q < c are skipped when c queries
+  // The cells of rc as for_cells_of walks them, written out: a lambda would not be compiled
+  // for the clone's instruction set.
+  const std::int32_t nx = gs.dims[0], ny = gs.dims[1];
+  for (std::int32_t z = rc[2]; z <= rc[5]; ++z)
+    for (std::int32_t y = rc[1]; y <= rc[4]; ++y)
+      for (std::int32_t x = rc[0]; x <= rc[3]; ++x) {
+    const std::int64_t cell = (std::int64_t(z) * ny + y) * nx + x;
+    const std::int32_t b = gs.cell_begin[uz(cell)], e = gs.cell_begin[uz(cell) + 1];
+    for (std::int32_t i = b; i < e; i += 4) {
+      // Four entries from index i of each column (memcpy: unaligned loads).
+      V4 lo0, lo1, lo2, hi0, hi1, hi2;
+      I4 l0, l1, l2, q;
+      std::memcpy(&lo0, col.lo[0].data() + i, sizeof lo0);
+      std::memcpy(&lo1, col.lo[1].data() + i, sizeof lo1);
+      std::memcpy(&lo2, col.lo[2].data() + i, sizeof lo2);
+      std::memcpy(&hi0, col.hi[0].data() + i, sizeof hi0);
+      std::memcpy(&hi1, col.hi[1].data() + i, sizeof hi1);
+      std::memcpy(&hi2, col.hi[2].data() + i, sizeof hi2);
+      std::memcpy(&l0, col.cell[0].data() + i, sizeof l0);
+      std::memcpy(&l1, col.cell[1].data() + i, sizeof l1);
+      std::memcpy(&l2, col.cell[2].data() + i, sizeof l2);
+      std::memcpy(&q, col.seg.data() + i, sizeof q);
+      const auto overlap = (clo0 <= hi0) & (lo0 <= chi0) & (clo1 <= hi1) & (lo1 <= chi1) & (clo2 <= hi2) & (lo2 <= chi2);
+      const I4 owner = ((l0 > r0 ? l0 : r0) == x) & ((l1 > r1 ? l1 : r1) == y) & ((l2 > r2 ? l2 : r2) == z);
+      const I4 keep = __builtin_convertvector(overlap, I4) & owner & (q != self) & ~(below & (q < self)) &
+                      (lane + i < e);
+#if defined(__SSE2__)
+      unsigned bits = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(reinterpret_cast<__m128i>(keep))));
+#else
+      unsigned bits = (keep[0] & 1u) | (keep[1] & 2u) | (keep[2] & 4u) | (keep[3] & 8u);
+#endif
+      for (; bits != 0; bits &= bits - 1) {
+        const std::int32_t other = q[std::countr_zero(bits)];
+        if (!segments_adjacent(m, other, c)) out.push_back({std::min(other, c), std::max(other, c)});
+      }
+    }
+  }
 }
 
 // Lays the grid over w.aabb and lists every finite box in the cells it overlaps (steps 1 and 2).
@@ -239,16 +305,19 @@ bool broadphase_grid_of(const Model& m, Scratch::Impl& w, const std::vector<std:
   for (const std::int32_t q : queries)
     for_cells_of(gs, gs.range[uz(q)], [&](std::int64_t c, std::int32_t, std::int32_t, std::int32_t) { ++gs.cell_begin[uz(c) + 1]; });
   for (std::int64_t c = 0; c < cells; ++c) gs.cell_begin[uz(c) + 1] += gs.cell_begin[uz(c)];
-  gs.entries.resize(uz(gs.cell_begin[uz(cells)]));
+  auto& col = gs.query;
+  const std::size_t listed = uz(gs.cell_begin[uz(cells)]) + GridScratch::kQueryPad;
+  for (int k = 0; k < 3; ++k) col.lo[uz(k)].resize(listed), col.hi[uz(k)].resize(listed), col.cell[uz(k)].resize(listed);
+  col.seg.resize(listed);
   auto& cursor = gs.worker_cursor[0];
   std::copy(gs.cell_begin.begin(), gs.cell_begin.begin() + cells, cursor.begin());
   for (const std::int32_t q : queries) {
     const auto& r = gs.range[uz(q)];
+    const Aabb& box = w.aabb[uz(q)];
     for_cells_of(gs, r, [&](std::int64_t c, std::int32_t, std::int32_t, std::int32_t) {
-      CellEntry& en = gs.entries[uz(cursor[uz(c)]++)];
-      en.box = w.aabb[uz(q)];
-      en.seg = q;
-      en.lo = {r[0], r[1], r[2]};
+      const auto i = uz(cursor[uz(c)]++);
+      for (std::size_t k = 0; k < 3; ++k) col.lo[k][i] = box.lo[k], col.hi[k][i] = box.hi[k], col.cell[k][i] = r[k];
+      col.seg[i] = q;
     });
   }
   // Every segment against the listed queries, each pair from its owner cell; a pair of two
@@ -257,22 +326,8 @@ bool broadphase_grid_of(const Model& m, Scratch::Impl& w, const std::vector<std:
   for (auto& wb : w.workers) wb.pairs.clear();
   w.pool.run_chunks(G, 256, [&](int worker, std::int64_t, std::int64_t b, std::int64_t e) {
     auto& list = w.workers[uz(worker)].pairs;
-    for (auto cg = b; cg < e; ++cg) {
-      const auto c = static_cast<std::int32_t>(cg);
-      const auto& rc = gs.range[uz(c)];
-      const Aabb& C = w.aabb[uz(c)];
-      const bool c_query = is_query[uz(c)] != 0;
-      for_cells_of(gs, rc, [&](std::int64_t cell, std::int32_t x, std::int32_t y, std::int32_t z) {
-        for (auto i = gs.cell_begin[uz(cell)]; i < gs.cell_begin[uz(cell) + 1]; ++i) {
-          const CellEntry& en = gs.entries[uz(i)];
-          const std::int32_t q = en.seg;
-          if (q == c || (c_query && q < c)) continue;
-          const bool owner = (std::max(rc[0], en.lo[0]) == x) & (std::max(rc[1], en.lo[1]) == y) &
-                             (std::max(rc[2], en.lo[2]) == z);
-          if (owner & boxes_overlap(C, en.box) && !segments_adjacent(m, q, c)) list.push_back({std::min(q, c), std::max(q, c)});
-        }
-      });
-    }
+    for (auto c = b; c < e; ++c)
+      walk_queries(m, gs, w.aabb[uz(c)], static_cast<std::int32_t>(c), is_query[uz(c)] != 0, list);
   }, 512);
   for (const auto& wb : w.workers) out.insert(out.end(), wb.pairs.begin(), wb.pairs.end());
   return true;

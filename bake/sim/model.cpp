@@ -147,6 +147,12 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   grid.worker_cursor.assign(uz(pool.size()), std::vector<std::int32_t>(uz(grid.max_cells)));
   grid.chunk_pairs.reserve(G / 64 + 1);
   grid.entries.reserve(std::max<std::size_t>(12 * G, 1024));
+  {
+    // The pair cache refreshes up to a third of the segments through broadphase_grid_of.
+    const std::size_t q = std::max<std::size_t>(4 * G, 1024) + GridScratch::kQueryPad;
+    for (int k = 0; k < 3; ++k) grid.query.lo[uz(k)].reserve(q), grid.query.hi[uz(k)].reserve(q), grid.query.cell[uz(k)].reserve(q);
+    grid.query.seg.reserve(q);
+  }
   grid.oversize.reserve(G);
   workers.resize(uz(pool.size()));
   // Chunked phases (ThreadPool::run_chunks) let one worker take every chunk, hence whole-pile

@@ -115,6 +115,14 @@ struct GridScratch {
   std::vector<std::int32_t> cell_begin;            ///< [cells+1] first entry of each cell
   std::vector<std::vector<std::int32_t>> worker_cursor;  ///< [threads][cells] counts, then cursors
   std::vector<CellEntry> entries;                  ///< [E] grouped by cell, ascending segments
+  /// broadphase_grid_of: the queries' entries as columns (four are tested at once), grouped by
+  /// cell like `entries`, each column kQueryPad longer than the entries.
+  struct QueryColumns {
+    std::array<std::vector<double>, 3> lo, hi;     ///< box corners
+    std::array<std::vector<std::int32_t>, 3> cell; ///< the segment's lower cell
+    std::vector<std::int32_t> seg;
+  } query;
+  static constexpr std::size_t kQueryPad = 4;
   std::vector<std::int32_t> oversize;              ///< segments too large or non-finite for cells
   struct ChunkPairs {
     int worker = 0;
