@@ -16,13 +16,17 @@ std::int32_t count_interpenetrations(const Model& m, const State& st, Scratch::I
   for (auto& wb : w.workers) wb.count = 0;
   w.pool.run(static_cast<std::int64_t>(pairs.size()), [&](int worker, std::int64_t b, std::int64_t e) {
     std::int64_t n = 0;
-    for (auto k = b; k < e; ++k) {
-      const SegmentPair p = pairs[uz(k)];
-      if (spheres_apart(w, p, half_d)) continue;
-      const Eigen::Index ia = m.seg_mass[uz(p.a)];
-      const Eigen::Index ib = m.seg_mass[uz(p.b)];
-      const SegmentClosest c = closest_points(st.x.col(ia), st.x.col(ia + 1), st.x.col(ib), st.x.col(ib + 1));
-      n += c.distance < half_d ? 1 : 0;
+    ClosestBatch batch;  // the closest points of the pairs the spheres leave, a batch at a time
+    for (auto k = b; k < e;) {
+      batch.n = 0;
+      for (; k < e && batch.n < kClosestBatch; ++k) {
+        const SegmentPair p = pairs[uz(k)];
+        if (spheres_apart(w, p, half_d)) continue;
+        batch.a[batch.n] = st.x.data() + 3 * m.seg_mass[uz(p.a)];
+        batch.b[batch.n++] = st.x.data() + 3 * m.seg_mass[uz(p.b)];
+      }
+      closest_params_batch(batch);
+      for (int j = 0; j < batch.n; ++j) n += std::sqrt(batch.d2[j]) < half_d ? 1 : 0;
     }
     w.workers[uz(worker)].count = n;
   }, 1024);
