@@ -28,9 +28,10 @@ inline Eigen::Vector3d lerp(const Eigen::Matrix3Xd& x, Eigen::Index i, double s)
   return (1.0 - s) * x.col(i) + s * x.col(i + 1);
 }
 
-// Adds `impulse` (velocity-or-position units times mass) to segment i at parameter s.
-inline void apply(Eigen::Matrix3Xd& q, Eigen::Index i, double s, double w, const Eigen::Vector3d& dir,
-                  double magnitude) {
+// Adds `impulse` (velocity-or-position units times mass) to segment i at parameter s. Forced
+// inline, like apply2: the compiler left them as calls in the solve's passes.
+[[gnu::always_inline]] inline void apply(Eigen::Matrix3Xd& q, Eigen::Index i, double s, double w,
+                                         const Eigen::Vector3d& dir, double magnitude) {
   q.col(i) += (w * (1.0 - s) * magnitude) * dir;
   q.col(i + 1) += (w * s * magnitude) * dir;
 }
@@ -79,8 +80,8 @@ inline std::uint8_t pins(const Model& m, const State& st, const Scratch::Impl& w
   return a ? 0x3 : 0xc;
 }
 
-inline void apply2(Eigen::Matrix3Xd& q, Eigen::Index i, double s, double w0, double w1,
-                   const Eigen::Vector3d& dir, double magnitude) {
+[[gnu::always_inline]] inline void apply2(Eigen::Matrix3Xd& q, Eigen::Index i, double s, double w0, double w1,
+                                          const Eigen::Vector3d& dir, double magnitude) {
   q.col(i) += (w0 * (1.0 - s) * magnitude) * dir;
   q.col(i + 1) += (w1 * s * magnitude) * dir;
 }
