@@ -122,37 +122,38 @@ void walk_queries(const Model& m, const GridScratch& gs, const Aabb& C, std::int
   for (std::int32_t z = rc[2]; z <= rc[5]; ++z)
     for (std::int32_t y = rc[1]; y <= rc[4]; ++y)
       for (std::int32_t x = rc[0]; x <= rc[3]; ++x) {
-    const std::int64_t cell = (std::int64_t(z) * ny + y) * nx + x;
-    const std::int32_t b = gs.cell_begin[uz(cell)], e = gs.cell_begin[uz(cell) + 1];
-    for (std::int32_t i = b; i < e; i += 4) {
-      // Four entries from index i of each column (memcpy: unaligned loads).
-      V4 lo0, lo1, lo2, hi0, hi1, hi2;
-      I4 l0, l1, l2, q;
-      std::memcpy(&lo0, col.lo[0].data() + i, sizeof lo0);
-      std::memcpy(&lo1, col.lo[1].data() + i, sizeof lo1);
-      std::memcpy(&lo2, col.lo[2].data() + i, sizeof lo2);
-      std::memcpy(&hi0, col.hi[0].data() + i, sizeof hi0);
-      std::memcpy(&hi1, col.hi[1].data() + i, sizeof hi1);
-      std::memcpy(&hi2, col.hi[2].data() + i, sizeof hi2);
-      std::memcpy(&l0, col.cell[0].data() + i, sizeof l0);
-      std::memcpy(&l1, col.cell[1].data() + i, sizeof l1);
-      std::memcpy(&l2, col.cell[2].data() + i, sizeof l2);
-      std::memcpy(&q, col.seg.data() + i, sizeof q);
-      const auto overlap = (clo0 <= hi0) & (lo0 <= chi0) & (clo1 <= hi1) & (lo1 <= chi1) & (clo2 <= hi2) & (lo2 <= chi2);
-      const I4 owner = ((l0 > r0 ? l0 : r0) == x) & ((l1 > r1 ? l1 : r1) == y) & ((l2 > r2 ? l2 : r2) == z);
-      const I4 keep = __builtin_convertvector(overlap, I4) & owner & (q != self) & ~(below & (q < self)) &
-                      (lane + i < e);
+        const std::int64_t cell = (std::int64_t(z) * ny + y) * nx + x;
+        const std::int32_t b = gs.cell_begin[uz(cell)], e = gs.cell_begin[uz(cell) + 1];
+        for (std::int32_t i = b; i < e; i += 4) {
+          // Four entries from index i of each column (memcpy: unaligned loads).
+          V4 lo0, lo1, lo2, hi0, hi1, hi2;
+          I4 l0, l1, l2, q;
+          std::memcpy(&lo0, col.lo[0].data() + i, sizeof lo0);
+          std::memcpy(&lo1, col.lo[1].data() + i, sizeof lo1);
+          std::memcpy(&lo2, col.lo[2].data() + i, sizeof lo2);
+          std::memcpy(&hi0, col.hi[0].data() + i, sizeof hi0);
+          std::memcpy(&hi1, col.hi[1].data() + i, sizeof hi1);
+          std::memcpy(&hi2, col.hi[2].data() + i, sizeof hi2);
+          std::memcpy(&l0, col.cell[0].data() + i, sizeof l0);
+          std::memcpy(&l1, col.cell[1].data() + i, sizeof l1);
+          std::memcpy(&l2, col.cell[2].data() + i, sizeof l2);
+          std::memcpy(&q, col.seg.data() + i, sizeof q);
+          const auto overlap = (clo0 <= hi0) & (lo0 <= chi0) & (clo1 <= hi1) & (lo1 <= chi1) &
+                               (clo2 <= hi2) & (lo2 <= chi2);
+          const I4 owner = ((l0 > r0 ? l0 : r0) == x) & ((l1 > r1 ? l1 : r1) == y) & ((l2 > r2 ? l2 : r2) == z);
+          const I4 keep = __builtin_convertvector(overlap, I4) & owner & (q != self) & ~(below & (q < self)) &
+                          (lane + i < e);
 #if defined(__SSE2__)
-      unsigned bits = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(reinterpret_cast<__m128i>(keep))));
+          unsigned bits = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(reinterpret_cast<__m128i>(keep))));
 #else
-      unsigned bits = (keep[0] & 1u) | (keep[1] & 2u) | (keep[2] & 4u) | (keep[3] & 8u);
+          unsigned bits = (keep[0] & 1u) | (keep[1] & 2u) | (keep[2] & 4u) | (keep[3] & 8u);
 #endif
-      for (; bits != 0; bits &= bits - 1) {
-        const std::int32_t other = q[std::countr_zero(bits)];
-        if (!segments_adjacent(m, other, c)) out.push_back({std::min(other, c), std::max(other, c)});
+          for (; bits != 0; bits &= bits - 1) {
+            const std::int32_t other = q[std::countr_zero(bits)];
+            if (!segments_adjacent(m, other, c)) out.push_back({std::min(other, c), std::max(other, c)});
+          }
+        }
       }
-    }
-  }
 }
 
 // Lays the grid over w.aabb and lists every finite box in the cells it overlaps (steps 1 and 2).
@@ -307,7 +308,7 @@ bool broadphase_grid_of(const Model& m, Scratch::Impl& w, const std::vector<std:
   for (std::int64_t c = 0; c < cells; ++c) gs.cell_begin[uz(c) + 1] += gs.cell_begin[uz(c)];
   auto& col = gs.query;
   const std::size_t listed = uz(gs.cell_begin[uz(cells)]) + GridScratch::kQueryPad;
-  for (int k = 0; k < 3; ++k) col.lo[uz(k)].resize(listed), col.hi[uz(k)].resize(listed), col.cell[uz(k)].resize(listed);
+  for (std::size_t k = 0; k < 3; ++k) col.lo[k].resize(listed), col.hi[k].resize(listed), col.cell[k].resize(listed);
   col.seg.resize(listed);
   auto& cursor = gs.worker_cursor[0];
   std::copy(gs.cell_begin.begin(), gs.cell_begin.begin() + cells, cursor.begin());

@@ -148,9 +148,10 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   grid.chunk_pairs.reserve(G / 64 + 1);
   grid.entries.reserve(std::max<std::size_t>(12 * G, 1024));
   {
-    // The pair cache refreshes up to a third of the segments through broadphase_grid_of.
-    const std::size_t q = std::max<std::size_t>(4 * G, 1024) + GridScratch::kQueryPad;
-    for (int k = 0; k < 3; ++k) grid.query.lo[uz(k)].reserve(q), grid.query.hi[uz(k)].reserve(q), grid.query.cell[uz(k)].reserve(q);
+    // broadphase_grid_of lists fewer boxes than a full query; reserved alike.
+    const std::size_t q = std::max<std::size_t>(12 * G, 1024) + GridScratch::kQueryPad;
+    for (std::size_t k = 0; k < 3; ++k)
+      grid.query.lo[k].reserve(q), grid.query.hi[k].reserve(q), grid.query.cell[k].reserve(q);
     grid.query.seg.reserve(q);
   }
   grid.oversize.reserve(G);

@@ -114,9 +114,11 @@ struct GridScratch {
   std::vector<std::array<std::int32_t, 6>> range;  ///< [G] cell range lo xyz, hi xyz (inclusive)
   std::vector<std::int32_t> cell_begin;            ///< [cells+1] first entry of each cell
   std::vector<std::vector<std::int32_t>> worker_cursor;  ///< [threads][cells] counts, then cursors
-  std::vector<CellEntry> entries;                  ///< [E] grouped by cell, ascending segments
+  std::vector<CellEntry> entries;                  ///< [E] broadphase_grid: grouped by cell,
+                                                   ///< ascending segments
   /// broadphase_grid_of: the queries' entries as columns (four are tested at once), grouped by
-  /// cell like `entries`, each column kQueryPad longer than the entries.
+  /// cell and ascending within a cell, each column kQueryPad longer than the entries (the last
+  /// four of a cell load whole).
   struct QueryColumns {
     std::array<std::vector<double>, 3> lo, hi;     ///< box corners
     std::array<std::vector<std::int32_t>, 3> cell; ///< the segment's lower cell

@@ -119,7 +119,8 @@ TEST_CASE("step does not grow any buffer after warm-up", "[step][allocation]") {
                                   w.oversize_pairs.capacity(), w.grid.entries.capacity(), w.grid.cell_begin.capacity(),
                                   w.grid.oversize.capacity(), w.aabb.capacity(), w.contacts.capacity(), w.active.capacity(),
                                   w.cache.fresh.capacity(), w.cache.refreshed.capacity(), w.cache.runs.capacity(),
-                                  w.chunks.capacity(), w.contact_active.capacity()};
+                                  w.chunks.capacity(), w.contact_active.capacity(), w.grid.query.seg.capacity(),
+                                  w.grid.query.lo[0].capacity()};
     for (auto& wb : w.workers) {
       c.push_back(wb.pairs.capacity());
       c.push_back(wb.pairs_tmp.capacity());
@@ -149,7 +150,7 @@ TEST_CASE("in a dense, deep pile the buffers stop growing once it has landed", "
   auto capacities = [&] {
     std::vector<std::size_t> c = {w.pairs.capacity() + w.cache.merged.capacity(), w.stat_pairs.capacity(),
                                   w.grid.entries.capacity(), w.contacts.capacity(), w.active.capacity(),
-                                  w.cache.fresh.capacity(), w.chunks.capacity()};
+                                  w.cache.fresh.capacity(), w.chunks.capacity(), w.grid.query.seg.capacity()};
     for (auto& wb : w.workers) c.push_back(wb.pairs.capacity()), c.push_back(wb.contacts.capacity());
     return c;
   };
