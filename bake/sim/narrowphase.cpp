@@ -4,7 +4,6 @@
 // Normals come from the substep's start, so a contact holds even when the predicted positions
 // have already passed through each other (a speculative contact: no tunnelling).
 #include <algorithm>
-#include <array>
 
 #include <Eigen/Geometry>
 
@@ -95,64 +94,56 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, doubl
     out.worker = worker;
     out.contacts_begin = static_cast<std::int64_t>(list.size());
     out.pairs_begin = static_cast<std::int64_t>(listed.size());
-    // Pairs go through in batches: the closest points of a batch are found together
-    // (closest_params_batch), then each pair is kept or dropped in pair order as before.
-    ClosestBatch batch;
-    std::array<SegmentPair, kClosestBatch> batch_pair;
-    std::array<bool, kClosestBatch> apart{};  // listed by the sphere test alone (compact)
-    for (auto k = b; k < e;) {
-      batch.n = 0;
-      for (; k < e && batch.n < kClosestBatch; ++k) {
-        const SegmentPair pr = w.pairs[uz(k)];
-        const SegmentSphere& sa = w.sphere[uz(pr.a)];
-        const SegmentSphere& sb = w.sphere[uz(pr.b)];
-        const bool far = spheres_apart(sa, sb, D);
-        if (far && !(compact && !spheres_apart(sa, sb, D + q(pr.a) + q(pr.b) - sa.reach - sb.reach))) continue;
-        const auto j = uz(batch.n++);
-        batch_pair[j] = pr;
-        apart[j] = far;
-        batch.a[j] = st.x.data() + 3 * sa.mass;
-        batch.b[j] = st.x.data() + 3 * sb.mass;
+    // The closest points of the chunk's pairs a batch at a time (closest_params_batch); each
+    // pair is then kept or dropped in pair order. A pair whose spheres are D apart is no
+    // contact; with `compact` it is still listed when its spheres are within D + q_a + q_b.
+    closest_in_batches(b, e, [&](std::int64_t k, const double*& pa, const double*& pb) {
+      const SegmentPair pr = w.pairs[uz(k)];
+      const SegmentSphere& sa = w.sphere[uz(pr.a)];
+      const SegmentSphere& sb = w.sphere[uz(pr.b)];
+      if (spheres_apart(sa, sb, D) &&
+          (!compact || spheres_apart(sa, sb, D + q(pr.a) + q(pr.b) - sa.reach - sb.reach)))
+        return false;
+      pa = st.x.data() + 3 * sa.mass;
+      pb = st.x.data() + 3 * sb.mass;
+      return true;
+    }, [&](std::int64_t k, const ClosestBatch& batch, int j) {
+      const SegmentPair pr = w.pairs[uz(k)];
+      const SegmentSphere& sa = w.sphere[uz(pr.a)];
+      const SegmentSphere& sb = w.sphere[uz(pr.b)];
+      if (spheres_apart(sa, sb, D)) {
+        listed.push_back(pr);
+        return;
       }
-      closest_params_batch(batch);
-      for (std::size_t j = 0; j < uz(batch.n); ++j) {
-        const SegmentPair pr = batch_pair[j];
-        if (apart[j]) {
-          listed.push_back(pr);
-          continue;
-        }
-        const SegmentSphere& sa = w.sphere[uz(pr.a)];
-        const SegmentSphere& sb = w.sphere[uz(pr.b)];
-        const Eigen::Index ia = sa.mass;
-        const Eigen::Index ib = sb.mass;
-        const double d2 = batch.d2[j];
-        const double reach = sa.reach + sb.reach;
-        if (compact) {
-          const double lim = D + q(pr.a) + q(pr.b);
-          if (d2 < lim * lim) listed.push_back(pr);
-        }
-        const double keep = D + reach;
-        if (d2 >= keep * keep) continue;
-        const double dist = std::sqrt(d2);
-        Contact c;
-        c.ia = static_cast<std::int32_t>(ia);
-        c.ib = static_cast<std::int32_t>(ib);
-        c.s = static_cast<float>(batch.s[j]);
-        c.t = static_cast<float>(batch.t[j]);
-        Eigen::Vector3d n(batch.delta[0][j], batch.delta[1][j], batch.delta[2][j]);
-        if (dist > 1e-12) {
-          n /= dist;
-        } else {
-          // Axes that touch exactly: the normal of the two directions, else up.
-          const Eigen::Vector3d da = st.x.col(ia + 1) - st.x.col(ia);
-          const Eigen::Vector3d db = st.x.col(ib + 1) - st.x.col(ib);
-          n = safe_normal(n, dist, da.cross(db));
-        }
-        c.n = n.cast<float>();
-        c.tracked = reach > track_travel || (sa.near_tool | sb.near_tool) != 0;
-        list.push_back(c);
+      const Eigen::Index ia = sa.mass;
+      const Eigen::Index ib = sb.mass;
+      const double d2 = batch.d2[j];
+      const double reach = sa.reach + sb.reach;
+      if (compact) {
+        const double lim = D + q(pr.a) + q(pr.b);
+        if (d2 < lim * lim) listed.push_back(pr);
       }
-    }
+      const double keep = D + reach;
+      if (d2 >= keep * keep) return;
+      const double dist = std::sqrt(d2);
+      Contact c;
+      c.ia = static_cast<std::int32_t>(ia);
+      c.ib = static_cast<std::int32_t>(ib);
+      c.s = static_cast<float>(batch.s[j]);
+      c.t = static_cast<float>(batch.t[j]);
+      Eigen::Vector3d n(batch.delta[0][j], batch.delta[1][j], batch.delta[2][j]);
+      if (dist > 1e-12) {
+        n /= dist;
+      } else {
+        // Axes that touch exactly: the normal of the two directions, else up.
+        const Eigen::Vector3d da = st.x.col(ia + 1) - st.x.col(ia);
+        const Eigen::Vector3d db = st.x.col(ib + 1) - st.x.col(ib);
+        n = safe_normal(n, dist, da.cross(db));
+      }
+      c.n = n.cast<float>();
+      c.tracked = reach > track_travel || (sa.near_tool | sb.near_tool) != 0;
+      list.push_back(c);
+    });
     out.contacts_end = static_cast<std::int64_t>(list.size());
     out.pairs_end = static_cast<std::int64_t>(listed.size());
   }, 512);

@@ -161,35 +161,24 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
                                                                                std::int64_t e) {
     auto& list = w.workers[uz(worker)].pairs;
     // Bounding spheres first; the closest points of the pairs they leave, a batch at a time.
-    ClosestBatch batch;
-    std::array<SegmentPair, kClosestBatch> batch_pair;
-    std::array<double, kClosestBatch> batch_lim;
-    for (auto k = b; k < e;) {
-      batch.n = 0;
-      for (; k < e && batch.n < kClosestBatch; ++k) {
-        const SegmentPair p = fresh[uz(k)];
-        const auto& A = pc.ref[uz(p.a)];
-        const auto& B = pc.ref[uz(p.b)];
-        const double* ra = A.ends.data();
-        const double* rb = B.ends.data();
-        const double lim = D + A.reach + B.reach;
-        const double reach = A.half + B.half + lim;
-        double c2 = 0.0;
-        for (int j = 0; j < 3; ++j) {
-          const double dc = 0.5 * (ra[j] + ra[j + 3] - rb[j] - rb[j + 3]);
-          c2 += dc * dc;
-        }
-        if (c2 >= reach * reach) continue;
-        const auto j = uz(batch.n++);
-        batch_pair[j] = p;
-        batch_lim[j] = lim;
-        batch.a[j] = ra;
-        batch.b[j] = rb;
+    auto lim = [&](SegmentPair p) { return D + pc.ref[uz(p.a)].reach + pc.ref[uz(p.b)].reach; };
+    closest_in_batches(b, e, [&](std::int64_t k, const double*& pa, const double*& pb) {
+      const SegmentPair p = fresh[uz(k)];
+      const auto& A = pc.ref[uz(p.a)];
+      const auto& B = pc.ref[uz(p.b)];
+      pa = A.ends.data();
+      pb = B.ends.data();
+      const double reach = A.half + B.half + lim(p);
+      double c2 = 0.0;
+      for (int j = 0; j < 3; ++j) {
+        const double dc = 0.5 * (pa[j] + pa[j + 3] - pb[j] - pb[j + 3]);
+        c2 += dc * dc;
       }
-      closest_params_batch(batch);
-      for (std::size_t j = 0; j < uz(batch.n); ++j)
-        if (batch.d2[j] < batch_lim[j] * batch_lim[j]) list.push_back(batch_pair[j]);
-    }
+      return c2 < reach * reach;
+    }, [&](std::int64_t k, const ClosestBatch& batch, int j) {
+      const SegmentPair p = fresh[uz(k)];
+      if (batch.d2[j] < lim(p) * lim(p)) list.push_back(p);
+    });
   }, 256);
   w.pool.run(w.pool.size(), [&](int, std::int64_t b, std::int64_t e) {
     for (auto k = b; k < e; ++k) sort_pairs(w.workers[uz(k)].pairs, w.workers[uz(k)].pairs_tmp, G);

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace np::sim {
 
@@ -75,6 +76,22 @@ struct ClosestBatch {
 static_assert(kClosestBatch % 4 == 0);
 /// closest_params for every problem of `batch`, bit for bit, four at a time (SIMD).
 void closest_params_batch(ClosestBatch& batch);
+
+/// The closest points of items [begin, end), a batch at a time: `pick(k, a, b)` sets the two
+/// segments' ends of item k (six doubles each) or returns false to leave it out, and then
+/// `use(k, batch, j)` reads the picked item's result j, in item order.
+template <class Pick, class Use>
+void closest_in_batches(std::int64_t begin, std::int64_t end, Pick&& pick, Use&& use) {
+  ClosestBatch batch;
+  std::int64_t item[kClosestBatch];
+  for (auto k = begin; k < end;) {
+    batch.n = 0;
+    for (; k < end && batch.n < kClosestBatch; ++k)
+      if (pick(k, batch.a[batch.n], batch.b[batch.n])) item[batch.n++] = k;
+    closest_params_batch(batch);
+    for (int j = 0; j < batch.n; ++j) use(item[j], static_cast<const ClosestBatch&>(batch), j);
+  }
+}
 
 /// Squared closest distance of segments i and j of a 3 x N point matrix (masses i, i+1 and
 /// j, j+1), with the parameters.

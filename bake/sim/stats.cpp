@@ -16,18 +16,13 @@ std::int32_t count_interpenetrations(const Model& m, const State& st, Scratch::I
   for (auto& wb : w.workers) wb.count = 0;
   w.pool.run(static_cast<std::int64_t>(pairs.size()), [&](int worker, std::int64_t b, std::int64_t e) {
     std::int64_t n = 0;
-    ClosestBatch batch;  // the closest points of the pairs the spheres leave, a batch at a time
-    for (auto k = b; k < e;) {
-      batch.n = 0;
-      for (; k < e && batch.n < kClosestBatch; ++k) {
-        const SegmentPair p = pairs[uz(k)];
-        if (spheres_apart(w, p, half_d)) continue;
-        batch.a[batch.n] = st.x.data() + 3 * m.seg_mass[uz(p.a)];
-        batch.b[batch.n++] = st.x.data() + 3 * m.seg_mass[uz(p.b)];
-      }
-      closest_params_batch(batch);
-      for (int j = 0; j < batch.n; ++j) n += std::sqrt(batch.d2[j]) < half_d ? 1 : 0;
-    }
+    // The closest points of the pairs the spheres leave, a batch at a time.
+    closest_in_batches(b, e, [&](std::int64_t k, const double*& pa, const double*& pb) {
+      const SegmentPair p = pairs[uz(k)];
+      pa = st.x.data() + 3 * m.seg_mass[uz(p.a)];
+      pb = st.x.data() + 3 * m.seg_mass[uz(p.b)];
+      return !spheres_apart(w, p, half_d);
+    }, [&](std::int64_t, const ClosestBatch& batch, int j) { n += std::sqrt(batch.d2[j]) < half_d ? 1 : 0; });
     w.workers[uz(worker)].count = n;
   }, 1024);
   std::int64_t total = 0;
