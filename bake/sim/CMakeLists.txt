@@ -23,3 +23,6 @@ add_library(np_sim
 )
 target_include_directories(np_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(np_sim PUBLIC Eigen3::Eigen Threads::Threads PRIVATE np_warnings)
+# The lane kernels take square roots per lane; without errno to set, each is one instruction
+# (and the four of a vector one vector instruction). Results are unchanged.
+set_source_files_properties(integrate_xpbd.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -5,7 +5,6 @@
 // relative velocity along each link after the velocity update (as Mueller et al. 2020 damp in
 // their velocity pass); gravity (F_G) enters the predicted velocity.
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 #include "bake/sim/step_phases.hpp"
@@ -13,103 +12,128 @@
 namespace np::sim {
 namespace {
 
-// Removes `fraction` of the relative velocity of masses a and b along unit u (equal masses).
-inline void damp_link(Eigen::Matrix3Xd& v, const double* u, Eigen::Index a, Eigen::Index b, double fraction) {
-  const Eigen::Map<const Eigen::Vector3d> dir(u);
-  const double dv = (v.col(b) - v.col(a)).dot(dir) * fraction * 0.5;
-  v.col(a) += dv * dir;
-  v.col(b) -= dv * dir;
-}
-
-// One XPBD distance constraint C = |x_b - x_a| - rest with compliance alpha (equal masses).
-// Leaves the link's unit direction in `u` (zero for a degenerate link).
-inline void distance_constraint(Eigen::Matrix3Xd& x, Eigen::Index a, Eigen::Index b, double rest,
-                                double alpha_tilde, double w, double& lambda, double* u) {
-  const Eigen::Vector3d d = x.col(b) - x.col(a);
-  const double len = d.norm();
-  if (len <= 1e-15) {
-    u[0] = u[1] = u[2] = 0.0;
-    return;
-  }
-  const double inv_len = 1.0 / len;
-  const double C = len - rest;
-  const double dl = (-C - alpha_tilde * lambda) / (2.0 * w + alpha_tilde);
-  lambda += dl;
-  const Eigen::Vector3d corr = (w * dl * inv_len) * d;
-  x.col(a) -= corr;
-  x.col(b) += corr;
-  for (int k = 0; k < 3; ++k) u[k] = d[k] * inv_len;
-}
-
-// One substep of strands [s0, s0 + n), n <= kBatch. All noodles have the same number of
-// masses (SPEC A1), so the strands' constraint chains are walked side by side: each chain is a
-// sequence of dependent square roots and divisions, and interleaving independent chains lets
-// the processor overlap them. Each strand's arithmetic is the same as alone.
+// One substep of the strands s0 .. s0 + n - 1 (n <= 4), one per vector lane (lanes past n
+// repeat strand s0 and are not written back): integration, then every stretch link, then
+// every bend link, as XPBD distance constraints C = |x_b - x_a| - rest with compliance (equal
+// masses; a degenerate link is left alone and its direction set to zero), then the velocities
+// and the damping along the links' last directions. All noodles have the same number of
+// masses (SPEC A1), so the lanes walk their chains in step: each chain is a sequence of
+// dependent square roots and divisions, and four in one vector cost one. Each lane's
+// arithmetic is what one strand alone would do, operation for operation (the project builds
+// with -ffp-contract=off; norms and dots are summed (x + y) + z, as Eigen sums them), so the
+// bits do not depend on which strands share a vector. `buf` holds the four strands' masses and
+// links as lanes. On x86-64 also compiled for AVX2 and picked at load time.
 constexpr int kBatch = 4;
 
-void batch_substep(const Model& m, State& st, Scratch::Impl& w, int s0, int n) {
+typedef double V4 __attribute__((vector_size(32), may_alias));
+typedef long long M4 __attribute__((vector_size(32)));
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void lanes_substep(const Model& m, State& st, Scratch::Impl& w, int s0, int n, double* buf) {
   const double h = m.h_s;
-  const int count = m.strand_offsets[1] - m.strand_offsets[0];  // masses per noodle
+  const int count = m.strand_offsets[1] - m.strand_offsets[0];
   const int links = count - 1;
-  const int first = m.strand_offsets[uz(s0)];
-  const int last = m.strand_offsets[uz(s0 + n)];
-  for (int i = first; i < last; ++i) {
-    w.x_prev.col(i) = st.x.col(i);
-    st.v.col(i) += h * m.gravity;
-    st.x.col(i) += h * st.v.col(i);
+  const bool bend = m.spec.noodles.bend_stiffness > 0.0;
+  int p0[4], g0[4];
+  for (int j = 0; j < 4; ++j) {
+    const int s = j < n ? s0 + j : s0;
+    p0[j] = m.strand_offsets[uz(s)];
+    g0[j] = m.segment_offsets[uz(s)];
   }
+  // Lanes of buf: per mass x, v, x_prev (3 each), per link stretch and bend directions (3
+  // each) and multipliers.
+  V4* X = reinterpret_cast<V4*>(buf);
+  V4* Vv = X + 3 * count;
+  V4* P = Vv + 3 * count;
+  V4* US = P + 3 * count;
+  V4* UB = US + 3 * links;
+  V4* LS = UB + 3 * links;
+  V4* LB = LS + links;
+  const V4 zero = {0.0, 0.0, 0.0, 0.0};
+  for (int i = 0; i < count; ++i)
+    for (int c = 0; c < 3; ++c) {
+      V4 x, v;
+      for (int j = 0; j < 4; ++j) x[j] = st.x(c, p0[j] + i), v[j] = st.v(c, p0[j] + i);
+      P[3 * i + c] = x;
+      v = v + h * m.gravity[c];
+      X[3 * i + c] = x + h * v;
+      Vv[3 * i + c] = v;
+    }
+  for (int k = 0; k < links; ++k) LS[k] = zero, LB[k] = zero;
   const double wi = m.inv_mass;
   const double as = m.alpha_stretch_m_n / (h * h);
   const double ab = m.alpha_bend_m_n / (h * h);
-  const bool bend = m.spec.noodles.bend_stiffness > 0.0;
-  const int g_first = m.segment_offsets[uz(s0)];
-  const int g_last = m.segment_offsets[uz(s0 + n)];
-  std::fill(w.lambda_stretch.begin() + g_first, w.lambda_stretch.begin() + g_last, 0.0);
-  std::fill(w.lambda_bend.begin() + g_first, w.lambda_bend.begin() + g_last, 0.0);
-  // Per strand: its first mass, first segment, and its stretch then bend link directions.
-  std::array<int, kBatch> p0{}, g0{};
-  std::array<double*, kBatch> us{}, ub{};
-  for (int j = 0; j < n; ++j) {
-    p0[uz(j)] = m.strand_offsets[uz(s0 + j)];
-    g0[uz(j)] = m.segment_offsets[uz(s0 + j)];
-    us[uz(j)] = w.link_dir.data() + 3 * 2 * g0[uz(j)];
-    ub[uz(j)] = us[uz(j)] + 3 * links;
-  }
-  for (int it = 0; it < m.iterations; ++it) {
-    for (int k = 0; k < links; ++k)
-      for (int j = 0; j < n; ++j)
-        distance_constraint(st.x, p0[uz(j)] + k, p0[uz(j)] + k + 1, m.rest_length_m[uz(g0[uz(j)] + k)], as, wi,
-                            w.lambda_stretch[uz(g0[uz(j)] + k)], us[uz(j)] + 3 * k);
-    if (!bend) continue;
-    for (int k = 0; k + 1 < links; ++k)
-      for (int j = 0; j < n; ++j)
-        distance_constraint(st.x, p0[uz(j)] + k, p0[uz(j)] + k + 2, m.bend_rest_m[uz(g0[uz(j)] + k)], ab, wi,
-                            w.lambda_bend[uz(g0[uz(j)] + k)], ub[uz(j)] + 3 * k);
-  }
+  const int spans = bend ? 2 : 1;
+  for (int it = 0; it < m.iterations; ++it)
+    for (int span = 1; span <= spans; ++span) {
+      // span 1: stretch links (masses k, k + 1); span 2: bend links (k, k + 2).
+      const double alpha = span == 1 ? as : ab;
+      V4* U = span == 1 ? US : UB;
+      V4* L = span == 1 ? LS : LB;
+      for (int k = 0; k + span <= links; ++k) {
+        V4 rest;
+        for (int j = 0; j < 4; ++j)
+          rest[j] = span == 1 ? m.rest_length_m[uz(g0[j] + k)] : m.bend_rest_m[uz(g0[j] + k)];
+        V4* xa = X + 3 * k;
+        V4* xb = X + 3 * (k + span);
+        const V4 d0 = xb[0] - xa[0], d1 = xb[1] - xa[1], d2 = xb[2] - xa[2];
+        const V4 sq = (d0 * d0 + d1 * d1) + d2 * d2;
+        const V4 len = {std::sqrt(sq[0]), std::sqrt(sq[1]), std::sqrt(sq[2]), std::sqrt(sq[3])};
+        const M4 degenerate = len <= 1e-15;
+        const V4 inv_len = 1.0 / len;
+        const V4 C = len - rest;
+        const V4 dl = (-C - alpha * L[k]) / (2.0 * wi + alpha);
+        L[k] = degenerate ? L[k] : L[k] + dl;
+        const V4 f = wi * dl * inv_len;
+        const V4 c0 = f * d0, c1 = f * d1, c2 = f * d2;
+        xa[0] = degenerate ? xa[0] : xa[0] - c0;
+        xa[1] = degenerate ? xa[1] : xa[1] - c1;
+        xa[2] = degenerate ? xa[2] : xa[2] - c2;
+        xb[0] = degenerate ? xb[0] : xb[0] + c0;
+        xb[1] = degenerate ? xb[1] : xb[1] + c1;
+        xb[2] = degenerate ? xb[2] : xb[2] + c2;
+        U[3 * k] = degenerate ? zero : d0 * inv_len;
+        U[3 * k + 1] = degenerate ? zero : d1 * inv_len;
+        U[3 * k + 2] = degenerate ? zero : d2 * inv_len;
+      }
+    }
   const double inv_h = 1.0 / h;
-  for (int i = first; i < last; ++i) {
-    st.v.col(i) = (st.x.col(i) - w.x_prev.col(i)) * inv_h;
-    w.x_pred.col(i) = st.x.col(i);
-  }
-  // F_D: along the links' directions from the solve (the corrections did not turn them).
-  if (m.xpbd_damping > 0.0) {
-    for (int k = 0; k < links; ++k)
-      for (int j = 0; j < n; ++j) damp_link(st.v, us[uz(j)] + 3 * k, p0[uz(j)] + k, p0[uz(j)] + k + 1, m.xpbd_damping);
-    if (bend)
-      for (int k = 0; k + 1 < links; ++k)
-        for (int j = 0; j < n; ++j)
-          damp_link(st.v, ub[uz(j)] + 3 * k, p0[uz(j)] + k, p0[uz(j)] + k + 2, m.xpbd_damping);
-  }
+  for (int i = 0; i < 3 * count; ++i) Vv[i] = (X[i] - P[i]) * inv_h;
+  if (m.xpbd_damping > 0.0)
+    for (int span = 1; span <= spans; ++span) {
+      const V4* U = span == 1 ? US : UB;
+      for (int k = 0; k + span <= links; ++k) {
+        V4* va = Vv + 3 * k;
+        V4* vb = Vv + 3 * (k + span);
+        const V4 e0 = vb[0] - va[0], e1 = vb[1] - va[1], e2 = vb[2] - va[2];
+        const V4 dv = ((e0 * U[3 * k] + e1 * U[3 * k + 1]) + e2 * U[3 * k + 2]) * m.xpbd_damping * 0.5;
+        for (int c = 0; c < 3; ++c) {
+          const V4 step = dv * U[3 * k + c];
+          va[c] = va[c] + step;
+          vb[c] = vb[c] - step;
+        }
+      }
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < count; ++i)
+      for (int c = 0; c < 3; ++c) {
+        st.x(c, p0[j] + i) = X[3 * i + c][j];
+        st.v(c, p0[j] + i) = Vv[3 * i + c][j];
+        w.x_prev(c, p0[j] + i) = P[3 * i + c][j];
+        w.x_pred(c, p0[j] + i) = X[3 * i + c][j];
+      }
 }
-
 }  // namespace
 
 void integrate_xpbd(const Model& m, State& st, Scratch::Impl& w) {
   const int batches = (m.strands + kBatch - 1) / kBatch;
-  w.pool.run(batches, [&](int, std::int64_t b, std::int64_t e) {
+  w.pool.run(batches, [&](int worker, std::int64_t b, std::int64_t e) {
+    double* buf = w.workers[uz(worker)].xpbd_lanes.data()->v;
     for (auto k = b; k < e; ++k) {
       const int s0 = static_cast<int>(k) * kBatch;
-      batch_substep(m, st, w, s0, std::min(kBatch, m.strands - s0));
+      lanes_substep(m, st, w, s0, std::min(kBatch, m.strands - s0), buf);
     }
   }, 8);
 }

@@ -121,9 +121,6 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   tool_sweep.resize(uz(model.tools));
   tool_segments.reserve(G);
   near_tool.assign(G, 0);
-  lambda_stretch.assign(G, 0.0);
-  lambda_bend.assign(G, 0.0);
-  link_dir.assign(6 * G, 0.0);
   touched.assign(uz(P), 0);
   held_n = Eigen::Matrix3Xd::Zero(3, P);
   held_flag.assign(uz(P), 0);
@@ -164,6 +161,8 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
     wb.pairs_tmp.reserve(wb.pairs.capacity());
     wb.segments.reserve(G / T + 1);
     wb.contacts.reserve(std::max<std::size_t>(kContactsPerSegment * G, 4096));
+    const auto per_noodle = static_cast<std::size_t>(model.strands > 0 ? model.masses / model.strands : 0);
+    wb.xpbd_lanes.resize(9 * per_noodle + 8 * per_noodle + 1);
     wb.tool_contacts.reserve(std::max<std::size_t>(G * uz(model.tools) / uz(pool.size()), 64));
   }
   pairs.reserve(kPairsPerSegment * G + 256);

@@ -180,6 +180,12 @@ struct WorkerBuffers {
   std::vector<std::int32_t> segments;
   std::vector<Contact> contacts;
   std::vector<ToolContact> tool_contacts;
+  /// integrate_xpbd: four noodles' masses (x, v, x_prev) and links (directions, multipliers)
+  /// as vector lanes, [9 masses + 8 links per noodle].
+  struct alignas(32) Lanes {
+    double v[4];
+  };
+  std::vector<Lanes> xpbd_lanes;
   std::int64_t count = 0;  ///< integer reductions (order-independent)
   bool flag = true;        ///< boolean reductions
   double lo = 0.0, hi = 0.0;                        ///< min / max reductions
@@ -199,10 +205,6 @@ struct Scratch::Impl {
   std::vector<std::int32_t> tool_segments;        ///< segments that can reach a tool this step
   std::vector<std::uint8_t> near_tool;            ///< [G] 1: a tool can shove the segment this step
   bool full_tool_scan = false;                    ///< tests: every segment is a tool candidate
-  std::vector<double> lambda_stretch;  ///< [G] XPBD multipliers (iterations > 1)
-  std::vector<double> lambda_bend;     ///< [G]
-  std::vector<double> link_dir;        ///< [6 G] XPBD: per noodle, its stretch links' unit
-                                       ///< directions, then its bend links' (xyz each)
   std::vector<std::uint8_t> touched;   ///< [P] thesis response re-derived this mass
   Eigen::Matrix3Xd held_n;             ///< [3 x P] unit normal of a tool holding the mass this
                                        ///< substep (from the tool towards it), else zero
