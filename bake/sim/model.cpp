@@ -161,8 +161,9 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
     wb.pairs_tmp.reserve(wb.pairs.capacity());
     wb.segments.reserve(G / T + 1);
     wb.contacts.reserve(std::max<std::size_t>(kContactsPerSegment * G, 4096));
+    // XPBD lanes: 9 per mass (x, v, x_prev) and 8 per link (two directions, two multipliers).
     const auto per_noodle = static_cast<std::size_t>(model.strands > 0 ? model.masses / model.strands : 0);
-    wb.xpbd_lanes.resize(9 * per_noodle + 8 * per_noodle + 1);
+    wb.xpbd_lanes.resize(17 * per_noodle);
     wb.tool_contacts.reserve(std::max<std::size_t>(G * uz(model.tools) / uz(pool.size()), 64));
   }
   pairs.reserve(kPairsPerSegment * G + 256);

@@ -180,8 +180,8 @@ struct WorkerBuffers {
   std::vector<std::int32_t> segments;
   std::vector<Contact> contacts;
   std::vector<ToolContact> tool_contacts;
-  /// integrate_xpbd: four noodles' masses (x, v, x_prev) and links (directions, multipliers)
-  /// as vector lanes, [9 masses + 8 links per noodle].
+  /// integrate_xpbd: four noodles' masses (x, v, x_prev) and links (stretch and bend
+  /// directions and multipliers) as vector lanes, one lane per noodle.
   struct alignas(32) Lanes {
     double v[4];
   };
