@@ -13,6 +13,7 @@
 #include <cstring>
 #include <limits>
 
+#include "bake/sim/lanes.hpp"
 #include "bake/sim/step_phases.hpp"
 
 #if defined(__SSE2__)
@@ -95,17 +96,15 @@ void for_cells_of(const GridScratch& gs, const std::array<std::int32_t, 6>& r, F
     }
 }
 
-typedef double V4 __attribute__((vector_size(32)));
-typedef std::int32_t I4 __attribute__((vector_size(16)));
+using lanes::V4;
+using lanes::I4;
 
 // broadphase_grid_of's walk for segment c (box C): its pairs with the queries listed in its
 // cells, each pair from its owner cell (the cell both boxes start in, per axis the later of the
 // two lower cells), a pair of two queries from the lower one's walk; appended to `out` in cell
 // order, each cell's entries in order. Four entries at a time: the box, owner and segment tests
 // as lane masks (the outcomes are unpredictable; branches on them mispredicted).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+NP_LANES_CLONES
 void walk_queries(const Model& m, const GridScratch& gs, const Aabb& C, std::int32_t c, bool c_query,
                   std::vector<SegmentPair>& out) {
   const auto& col = gs.query;

@@ -7,17 +7,14 @@
 // four lanes as two halves.
 #include <cstring>
 
+#include "bake/sim/lanes.hpp"
 #include "bake/sim/segment_distance.hpp"
 
 namespace np::sim {
-namespace {
-typedef double V4 __attribute__((vector_size(32)));
-typedef long long M4 __attribute__((vector_size(32)));
-}  // namespace
+using lanes::M4;
+using lanes::V4;
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+NP_LANES_CLONES
 void closest_params_batch(ClosestBatch& batch) {
   const int n = batch.n;
   const V4 zero = {0.0, 0.0, 0.0, 0.0};

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bake/sim/lanes.hpp"
 #include "bake/sim/step_phases.hpp"
 
 namespace np::sim {
@@ -25,12 +26,10 @@ namespace {
 // links as lanes. On x86-64 also compiled for AVX2 and picked at load time.
 constexpr int kBatch = 4;
 
-typedef double V4 __attribute__((vector_size(32), may_alias));
-typedef long long M4 __attribute__((vector_size(32)));
+using lanes::V4;
+using lanes::M4;
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+NP_LANES_CLONES
 void lanes_substep(const Model& m, State& st, Scratch::Impl& w, int s0, int n, double* buf) {
   const double h = m.h_s;
   const int count = m.strand_offsets[1] - m.strand_offsets[0];
