@@ -96,21 +96,46 @@ Eigen::Vector3d tool_point(const Model& m, const State& st, const ToolContact& c
 // Below this many contacts the groups run on the calling thread (the result is the same).
 constexpr std::size_t kMinParallelContacts = 2048;
 
-// Calls f(worker, group) for every solve group (group_contacts): the slabs' interiors in
-// parallel, then the even and the odd slab boundaries, then the rest. The groups of one phase
-// share no mass, so the order among them never changes a bit.
+// Calls f(worker, group) for every solve group (group_contacts) in an order that keeps, for
+// every two groups sharing masses, the order of "interiors, even boundaries, odd boundaries,
+// the rest" (so the bits do not depend on how they are scheduled): the slabs are cut into
+// `blocks` runs of an even number of slabs, and each block's worker solves its interiors, then
+// its inner even boundaries, then its inner odd ones, with no barrier in between; the boundaries
+// between blocks (odd ones: they share no mass) and the rest follow on the calling thread.
+// One barrier per pass instead of one per phase: 200 x 24 makes about 30 passes a step.
 template <class F>
 void for_each_group(Scratch::Impl& w, F&& f) {
-  const bool parallel = w.contacts.size() >= kMinParallelContacts;
-  auto phase = [&](int first, int count, int stride) {
-    w.pool.run(count, [&](int worker, std::int64_t b, std::int64_t e) {
-      for (auto j = b; j < e; ++j) f(worker, first + static_cast<int>(j) * stride);
-    }, parallel ? 1 : std::int64_t{1} << 40);
-  };
-  phase(0, kContactSlabs, 1);                                 // interiors
-  phase(kContactSlabs, kContactSlabs / 2, 2);                 // boundaries 0, 2, 4, ...
-  phase(kContactSlabs + 1, (kContactSlabs - 1) / 2, 2);       // boundaries 1, 3, 5, ...
-  phase(2 * kContactSlabs - 1, 1, 1);                         // contacts spanning more
+  static_assert(kContactSlabs % 2 == 0);
+  const auto n = static_cast<std::int64_t>(w.contacts.size());
+  const bool parallel = w.pool.workers_for(n, static_cast<std::int64_t>(kMinParallelContacts) / w.pool.size()) > 1;
+  int blocks = 1;  // the most blocks the workers can use that cut the slabs evenly, 2 slabs or more each
+  if (parallel)
+    for (int b = 2; b <= std::min(w.pool.size(), kContactSlabs / 2); ++b)
+      if ((kContactSlabs / 2) % b == 0) blocks = b;
+  const int per = kContactSlabs / blocks;
+  // The groups in solve order: block j's from order[j * per * 2] (per interiors and per - 1
+  // boundaries, padded to 2 per entries with -1), then the between-blocks ones and the rest.
+  std::array<int, 2 * kContactGroups> order;
+  order.fill(-1);
+  for (int j = 0; j < blocks; ++j) {
+    int* o = order.data() + j * 2 * per;
+    const int first = j * per;
+    for (int s = first; s < first + per; ++s) *o++ = s;                                     // interiors
+    for (int s = first; s + 1 < first + per; s += 2) *o++ = kContactSlabs + s;                // even boundaries
+    for (int s = first + 1; s + 1 < first + per; s += 2) *o++ = kContactSlabs + s;            // odd boundaries
+  }
+  int* tail = order.data() + blocks * 2 * per;
+  for (int j = 1; j < blocks; ++j) tail[j - 1] = kContactSlabs + j * per - 1;  // between blocks
+  tail[blocks - 1] = 2 * kContactSlabs - 1;                                      // contacts spanning more
+  // Two stages through one call of f (so that it is inlined once): the blocks, then the tail.
+  for (int stage = 0; stage < 2; ++stage) {
+    w.pool.run(stage == 0 ? blocks : 1, [&](int worker, std::int64_t b, std::int64_t e) {
+      const int* o = stage == 0 ? order.data() + b * 2 * per : tail;
+      const int* end = stage == 0 ? order.data() + e * 2 * per : tail + blocks;
+      for (; o != end; ++o)
+        if (*o >= 0) f(worker, *o);
+    }, 1);
+  }
 }
 
 // The active contacts of group g this substep (copies, in the order they became active).
