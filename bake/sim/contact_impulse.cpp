@@ -93,6 +93,9 @@ Eigen::Vector3d tool_point(const Model& m, const State& st, const ToolContact& c
   return st.tool.col(c.tool) + Eigen::Vector3d(0.0, 0.0, c.t * m.spec.tools[uz(c.tool)].height_m);
 }
 
+// The most passes impulse_positions adds while a contact stays deep.
+constexpr int kExtraPasses = 4;
+
 // Below this many contacts the groups run on the calling thread (the result is the same).
 constexpr std::size_t kMinParallelContacts = 2048;
 
@@ -170,9 +173,9 @@ inline double contact_gap(const Model& m, const State& st, Contact& c, Eigen::In
 }  // namespace
 
 void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
-  // Slabs along x holding equal shares of the masses: a histogram of the masses' x over the
-  // pile's extent, cut at its quantiles. Integer counts and exact min/max only, so the slabs
-  // are the same for every thread count.
+  // Slabs along x holding equal shares of the solve's work: a histogram of the contacts' x over
+  // the pile's extent, cut at its quantiles. Integer weights and exact min/max only, so the
+  // slabs are the same for every thread count.
   constexpr int kBins = 256;  // a bin fits the byte each mass keeps (w.mass_bin)
   static_assert(kBins <= 256);
   for (auto& wb : w.workers) {
@@ -192,20 +195,35 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
     if (!(f >= 0.0)) return 0;  // also NaN (a blown-up state is still stepped to the frame's end)
     return f >= kBins - 1 ? kBins - 1 : static_cast<int>(f);
   };
-  for (auto& wb : w.workers) wb.hist.fill(0);
-  w.pool.run(m.masses, [&](int worker, std::int64_t b, std::int64_t e) {
-    auto& hist = w.workers[uz(worker)].hist;
-    for (auto i = b; i < e; ++i) {
-      const int k = bin(i);
-      w.mass_bin[uz(i)] = static_cast<std::uint8_t>(k);  // kept: group_of reads four per contact
-      ++hist[uz(k)];
-    }
+  w.pool.run(m.masses, [&](int, std::int64_t b, std::int64_t e) {
+    for (auto i = b; i < e; ++i) w.mass_bin[uz(i)] = static_cast<std::uint8_t>(bin(i));  // group_of reads four per contact
   }, 4096);
+  std::size_t found = 0;
+  for (const auto& wb : w.workers) found += wb.contacts.size();
+  const std::int64_t min_chunks = found >= kMinParallelContacts ? 1 : std::int64_t{1} << 40;
+  const auto chunks = static_cast<std::int64_t>(w.chunks.size());
+  auto chunk_contacts = [&](std::int64_t k) {
+    const ChunkOut& out = w.chunks[uz(k)];
+    Contact* first = w.workers[uz(out.worker)].contacts.data();
+    return std::pair<Contact*, Contact*>(first + out.contacts_begin, first + out.contacts_end);
+  };
+  // The histogram weighs each contact (at its first mass) by what the position passes spend on
+  // it: a tracked contact finds its closest points at every visit, about four times an untracked
+  // one's cost. Tracked contacts crowd around the tools, so slabs of equal mass counts left one
+  // worker with most of them (1000 x 40 at 3 s: 45,698 of 48,374 in one half).
+  for (auto& wb : w.workers) wb.hist.fill(0);
+  w.pool.run_chunks(chunks, 1, [&](int worker, std::int64_t k, std::int64_t, std::int64_t) {
+    auto& hist = w.workers[uz(worker)].hist;
+    for (auto [c, end] = chunk_contacts(k); c != end; ++c) hist[w.mass_bin[uz(c->ia)]] += c->tracked ? 4 : 1;
+  }, min_chunks);
+  std::int64_t weight = 0;
+  for (const auto& wb : w.workers)
+    for (std::int64_t n : wb.hist) weight += n;
   std::array<std::uint8_t, kBins> slab_of_bin{};
   std::int64_t before = 0;
   for (int k = 0; k < kBins; ++k) {
     slab_of_bin[uz(k)] = static_cast<std::uint8_t>(
-        std::min<std::int64_t>(kContactSlabs - 1, before * kContactSlabs / std::max<std::int64_t>(m.masses, 1)));
+        std::min<std::int64_t>(kContactSlabs - 1, before * kContactSlabs / std::max<std::int64_t>(weight, 1)));
     for (const auto& wb : w.workers) before += wb.hist[uz(k)];
   }
   auto slab = [&](Eigen::Index i) { return static_cast<int>(slab_of_bin[w.mass_bin[uz(i)]]); };
@@ -218,15 +236,6 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
     if (hi == lo) return lo;                        // interior of slab lo
     if (hi == lo + 1) return kContactSlabs + lo;    // boundary between lo and lo + 1
     return 2 * kContactSlabs - 1;                   // wider (rare)
-  };
-  std::size_t found = 0;
-  for (const auto& wb : w.workers) found += wb.contacts.size();
-  const std::int64_t min_chunks = found >= kMinParallelContacts ? 1 : std::int64_t{1} << 40;
-  const auto chunks = static_cast<std::int64_t>(w.chunks.size());
-  auto chunk_contacts = [&](std::int64_t k) {
-    const ChunkOut& out = w.chunks[uz(k)];
-    Contact* first = w.workers[uz(out.worker)].contacts.data();
-    return std::pair<Contact*, Contact*>(first + out.contacts_begin, first + out.contacts_end);
   };
   // Counting sort by group, chunk by chunk (contact_candidates' chunks hold ascending pair
   // ranges), then the offsets interleave the chunks in order: within a group the contacts stay
@@ -268,6 +277,7 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
   // such passes, none with four.
   const int passes = every_contact ? 4 : 2;
   const double D = m.contact_distance_m;
+  const double deep = -0.25 * D;  // a constraint below this still needs passes
   const double wi = m.inv_mass;
   std::int32_t active = 0;
   // Tool contacts: `first` marks the contacts and the masses the tools hold; later passes only
@@ -324,6 +334,7 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
       const double C = contact_gap(m, st, c, c.ia, c.ib);
       if (first) w.contact_active[uz(k)] = 0;
       if (C >= 0.0) continue;
+      if (!first && C < deep) ++w.workers[uz(worker)].deep;
       if (w.contact_active[uz(k)] == 0) activate(worker, g, k, c);
       push(c, C);
     }
@@ -336,11 +347,11 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
   // pushed back in by the second correction (stacks converge slowly under Gauss-Seidel). While
   // the pile moves fast (`every_contact`) corrections are large and reach contacts the first
   // pass left inactive, so every contact is visited again; otherwise the active ones suffice.
-  for (int pass = 1; pass < passes; ++pass) {
+  auto later_pass = [&](bool last, bool all) {
     tools_pass(false);
-    const bool last = pass + 1 == passes;
+    for (auto& wb : w.workers) wb.deep = 0;
     for_each_group(w, [&](int worker, int g) {
-      if (every_contact) {
+      if (all) {
         every(worker, g, false);
         // The copies of tracked contacts catch up with the points and normals these passes
         // moved (the velocities read the copies).
@@ -349,13 +360,33 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
             if (a->c.tracked) a->c = w.contacts[uz(a->k)];
         return;
       }
+      std::int64_t n = 0;
       for (ActiveContact* a = active_begin(w, g); a != active_end(w, g); ++a) {
-        const double C = contact_gap(m, st, a->c, a->c.ia, a->c.ib);
-        if (C < 0.0) push(a->c, C);
-        // A tracked contact's points and normal carry over to the next substep's first pass.
-        if (last && a->c.tracked) w.contacts[uz(a->k)] = a->c;
+        // While every pass visits every contact the list's contacts are the ones kept current.
+        Contact& c = every_contact ? w.contacts[uz(a->k)] : a->c;
+        const double C = contact_gap(m, st, c, c.ia, c.ib);
+        if (C < 0.0) push(c, C);
+        n += C < deep ? 1 : 0;
+        // A tracked contact's points and normal carry over to the next substep's first pass
+        // (or, while the list is kept current, to the copy the velocities read).
+        if (last && c.tracked) (every_contact ? a->c : w.contacts[uz(a->k)]) = c;
       }
+      w.workers[uz(worker)].deep += n;
     });
+    std::int64_t still = 0;
+    for (const auto& wb : w.workers) still += wb.deep;
+    return still;
+  };
+  std::int64_t still = 0;
+  for (int pass = 1; pass < passes; ++pass) still = later_pass(pass + 1 == passes, every_contact);
+  // A contact still deeper than a quarter of D in the last pass (a chopstick or the floor
+  // squeezing noodles together, or a stack landing hard) gets more passes over the active
+  // contacts, up to kExtraPasses, until none is: Gauss-Seidel converges slowly through a
+  // squeezed chain, and one such pair would otherwise end the substep interpenetrating. The
+  // test is on integer counts, so every thread count makes the same passes.
+  for (int extra = 0; extra < kExtraPasses && still > 0; ++extra) {
+    still = later_pass(true, false);  // the active contacts: the deep ones are among them
+    if (w.profiling) ++w.times.extra_passes;
   }
   for (const auto& wb : w.workers) active += static_cast<std::int32_t>(wb.count);
   for (std::int32_t k : w.held) w.held_n.col(k).setZero(), w.held_flag[uz(k)] = 0;

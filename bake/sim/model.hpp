@@ -110,6 +110,7 @@ struct PhaseTimes {
   std::int64_t pairs = 0;                ///< candidate pairs, summed over the steps
   std::int64_t contacts = 0;             ///< contact candidates (impulse model), summed over the steps
   std::int64_t active = 0;               ///< contacts the response acted on, summed over the substeps
+  std::int64_t extra_passes = 0;         ///< position passes added for contacts still deep (impulse model)
 };
 void set_profiling(Scratch& scratch, bool on);
 PhaseTimes phase_times(Scratch& scratch);

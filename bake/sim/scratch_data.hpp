@@ -187,6 +187,7 @@ struct WorkerBuffers {
   };
   std::vector<Lanes> xpbd_lanes;
   std::int64_t count = 0;  ///< integer reductions (order-independent)
+  std::int64_t deep = 0;   ///< impulse_positions: contacts still deep in the latest pass
   bool flag = true;        ///< boolean reductions
   double lo = 0.0, hi = 0.0;                        ///< min / max reductions
   std::array<std::int64_t, 256> hist{};             ///< histogram reductions (group_contacts)

@@ -115,6 +115,7 @@ int main(int argc, char** argv) {
                      threads, double(pt.pairs) / steps, sc.name, threads, double(pt.contacts) / steps);
         std::fprintf(stderr, "phase,%s,%d,active_contacts_per_substep,%.0f,\n", sc.name, threads,
                      double(pt.active) / double(std::max<std::int64_t>(pt.substeps, 1)));
+        std::fprintf(stderr, "phase,%s,%d,extra_passes,%lld,\n", sc.name, threads, static_cast<long long>(pt.extra_passes));
       }
     }
   }

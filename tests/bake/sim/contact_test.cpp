@@ -1,8 +1,14 @@
 // SPEC A4: a head-on collision of two segments leaves the relative normal velocity at -e times
-// the incoming one, for the impulse model and for the thesis's [3.7]/[3.8].
+// the incoming one, for the impulse model and for the thesis's [3.7]/[3.8]; contacts keep
+// segments apart, tools push as infinite masses, squeezed stacks are pushed apart.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <limits>
+#include <utility>
+
 #include "bake/sim/model_data.hpp"
+#include "bake/sim/segment_distance.hpp"
 #include "tests/bake/sim/scenes.hpp"
 
 using namespace np::sim;
@@ -107,4 +113,47 @@ TEST_CASE("a chopstick pushes a noodle segment as an infinite mass", "[contact][
   CHECK(tool_x == Approx(0.04).margin(1e-3));
   CHECK(st.x(0, 0) >= tool_x + reach - 1e-4);
   CHECK(st.x(0, 1) >= tool_x + reach - 1e-4);
+}
+
+namespace {
+
+// A column of `layers` one-segment noodles crossing at the pan's centre (along x and y in
+// turn), each overlapping the one below by `overlap` D, at rest. Returns the closest distance
+// between neighbouring layers after one step (in D) and that step's interpenetration count.
+std::pair<double, int> squeezed_stack(int layers, double overlap) {
+  ModelSpec spec = test::small_scene(layers, 2);
+  spec.noodles.length_m = 0.02;
+  auto m = compile_model(spec);
+  State st = initial_state(*m);
+  const double D = m->contact_distance_m;
+  for (int k = 0; k < layers; ++k) {
+    const Eigen::Vector3d c(0.0, 0.0, m->noodle_radius_m + k * (1.0 - overlap) * D);
+    const Eigen::Vector3d half = k % 2 == 0 ? Eigen::Vector3d(0.01, 0.0, 0.0) : Eigen::Vector3d(0.0, 0.01, 0.0);
+    st.x.col(2 * k) = c - half;
+    st.x.col(2 * k + 1) = c + half;
+  }
+  st.v.setZero();
+  Scratch scratch(*m, 1);
+  Stats stats;
+  step(*m, st, scratch, stats);
+  double closest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k + 1 < layers; ++k) {
+    double s = 0.0, t = 0.0, d[3];
+    closest = std::min(closest, std::sqrt(closest_params(st.x, 2 * k, 2 * k + 2, s, t, d)) / D);
+  }
+  return {closest, stats.interpenetrations};
+}
+
+}  // namespace
+
+TEST_CASE("impulse model: a squeezed stack gets passes until no contact is deep", "[contact][impulse]") {
+  // Gauss-Seidel pushes a stack apart one layer per pass; the two passes of a resting pile
+  // leave 8 layers overlapping by 0.6 D at 0.70 D and 16 of them interpenetrating (7 pairs
+  // closer than D / 2), so the passes go on while a contact is deeper than D / 4.
+  const auto [closest8, ip8] = squeezed_stack(8, 0.6);
+  CHECK(closest8 > 0.9);
+  CHECK(ip8 == 0);
+  const auto [closest16, ip16] = squeezed_stack(16, 0.6);
+  CHECK(closest16 > 0.5);
+  CHECK(ip16 == 0);
 }
