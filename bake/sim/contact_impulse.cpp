@@ -6,7 +6,8 @@
 //               step: for crossing axes n . (p_a - p_b) is their distance wherever they slide),
 //               except contacts whose segments can travel a quarter segment against each other
 //               before the next search, or that lie near a tool's path: those track their
-//               closest points;
+//               closest points, found again at each substep's start (after the rest of their
+//               group, so that a group's tracked contacts are one batch);
 //   velocities: relative normal velocity set to -e times the incoming one, Coulomb friction
 //               bounded by mu times the normal velocity change.
 // Tools are infinite-mass bodies (weight 0). Their contacts are solved first and noodle pairs
@@ -145,12 +146,19 @@ void for_each_group(Scratch::Impl& w, F&& f) {
 inline ActiveContact* active_begin(Scratch::Impl& w, int g) { return w.active.data() + w.contact_group[uz(g)]; }
 inline ActiveContact* active_end(Scratch::Impl& w, int g) { return active_begin(w, g) + w.active_count[uz(g)].n; }
 
-// A tracked contact's constraint: its points and normal first move to the current closest
-// points, unless the axes have passed each other (offset against the normal the contact had),
-// when it keeps the normal and pushes them back along it. Out of line: few contacts take it.
-[[gnu::noinline]] double tracked_gap(const Model& m, const State& st, Contact& c, Eigen::Index ia, Eigen::Index ib) {
+// The constraint of contact c at the current positions: C = n . (p_a - p_b) - D (< 0: too
+// close), at its points and normal (fixed for the step, or for tracked contacts the substep).
+inline double contact_gap(const Model& m, const State& st, const Contact& c) {
+  return c.normal().dot(lerp(st.x, c.ia, c.s) - lerp(st.x, c.ib, c.t)) - m.contact_distance_m;
+}
+
+// A tracked contact's constraint while the pile moves fast, at every visit: its points and
+// normal first move to the current closest points, unless the axes have passed each other
+// (offset against the normal the contact had), when it keeps the normal and pushes them back
+// along it (as track_closest). Out of line: few contacts take it.
+[[gnu::noinline]] double tracked_gap(const Model& m, const State& st, Contact& c) {
   double s = 0.0, t = 0.0, d[3];
-  const double d2 = closest_params(st.x, ia, ib, s, t, d);
+  const double d2 = closest_params(st.x, c.ia, c.ib, s, t, d);
   const Eigen::Vector3d delta(d[0], d[1], d[2]);
   const double along = c.normal().dot(delta);
   c.s = static_cast<float>(s);
@@ -163,11 +171,25 @@ inline ActiveContact* active_end(Scratch::Impl& w, int g) { return active_begin(
   return along - m.contact_distance_m;
 }
 
-// The constraint of contact c at the current positions: C = n . (p_a - p_b) - D (< 0: too
-// close), at its fixed points and normal unless it is tracked.
-inline double contact_gap(const Model& m, const State& st, Contact& c, Eigen::Index ia, Eigen::Index ib) {
-  if (c.tracked) return tracked_gap(m, st, c, ia, ib);
-  return c.normal().dot(lerp(st.x, ia, c.s) - lerp(st.x, ib, c.t)) - m.contact_distance_m;
+// Tracked contacts of group g move their points and normal to the current closest points, all
+// at once (closest_in_batches), unless the axes have passed each other (offset against the
+// normal the contact had), when they keep the normal and are pushed back along it.
+void track_closest(const Model&, const State& st, Scratch::Impl& w, int g) {
+  Contact* cs = w.contacts.data();
+  closest_in_batches(w.contact_tracked[uz(g)], w.contact_group[uz(g) + 1],
+                     [&](std::int64_t k, const double*& pa, const double*& pb) {
+                       pa = st.x.data() + 3 * cs[k].ia;
+                       pb = st.x.data() + 3 * cs[k].ib;
+                       return true;
+                     },
+                     [&](std::int64_t k, const ClosestBatch& r, int j) {
+                       Contact& c = cs[k];
+                       const Eigen::Vector3d delta(r.delta[0][j], r.delta[1][j], r.delta[2][j]);
+                       c.s = static_cast<float>(r.s[j]);
+                       c.t = static_cast<float>(r.t[j]);
+                       if (c.normal().dot(delta) > 0.0 && r.d2[j] > 1e-24)
+                         c.n = (delta / std::sqrt(r.d2[j])).cast<float>();
+                     });
 }
 
 }  // namespace
@@ -208,13 +230,14 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
     return std::pair<Contact*, Contact*>(first + out.contacts_begin, first + out.contacts_end);
   };
   // The histogram weighs each contact (at its first mass) by what the position passes spend on
-  // it: a tracked contact finds its closest points at every visit, about four times an untracked
-  // one's cost. Tracked contacts crowd around the tools, so slabs of equal mass counts left one
-  // worker with most of them (1000 x 40 at 3 s: 45,698 of 48,374 in one half).
+  // it: a tracked contact finds its closest points once a substep too, in a batch (more often
+  // while the pile moves fast), about one more visit. Tracked contacts crowd around the tools,
+  // so slabs of equal mass counts left one worker with most of them (1000 x 40 at 3 s: 45,698
+  // of 48,374 in one half, when each of their visits found the closest points).
   for (auto& wb : w.workers) wb.hist.fill(0);
   w.pool.run_chunks(chunks, 1, [&](int worker, std::int64_t k, std::int64_t, std::int64_t) {
     auto& hist = w.workers[uz(worker)].hist;
-    for (auto [c, end] = chunk_contacts(k); c != end; ++c) hist[w.mass_bin[uz(c->ia)]] += c->tracked ? 4 : 1;
+    for (auto [c, end] = chunk_contacts(k); c != end; ++c) hist[w.mass_bin[uz(c->ia)]] += c->tracked ? 2 : 1;
   }, min_chunks);
   std::int64_t weight = 0;
   for (const auto& wb : w.workers)
@@ -237,24 +260,27 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
     if (hi == lo + 1) return kContactSlabs + lo;    // boundary between lo and lo + 1
     return 2 * kContactSlabs - 1;                   // wider (rare)
   };
-  // Counting sort by group, chunk by chunk (contact_candidates' chunks hold ascending pair
-  // ranges), then the offsets interleave the chunks in order: within a group the contacts stay
-  // in pair order whatever the thread count.
+  // Counting sort by group and kind (each group's tracked contacts after its others, so that
+  // impulse_positions finds their closest points as one run), chunk by chunk (contact_candidates'
+  // chunks hold ascending pair ranges), then the offsets interleave the chunks in order: within
+  // a group and kind the contacts stay in pair order whatever the thread count.
+  auto key = [](const Contact& c) { return 2 * c.group + (c.tracked ? 1 : 0); };
   w.pool.run_chunks(chunks, 1, [&](int, std::int64_t k, std::int64_t, std::int64_t) {
     auto& count = w.chunks[uz(k)].group_count;
     count.fill(0);
     auto [c, end] = chunk_contacts(k);
     for (; c != end; ++c) {
       c->group = static_cast<std::uint8_t>(group_of(*c));
-      ++count[c->group];
+      ++count[uz(key(*c))];
     }
   }, min_chunks);
   std::int64_t total = 0;
-  for (int g = 0; g < kContactGroups; ++g) {
-    w.contact_group[uz(g)] = total;
+  for (int q = 0; q < 2 * kContactGroups; ++q) {
+    if (q % 2 == 0) w.contact_group[uz(q / 2)] = total;
+    else w.contact_tracked[uz(q / 2)] = total;
     for (ChunkOut& out : w.chunks) {
-      const std::int64_t n = out.group_count[uz(g)];
-      out.group_count[uz(g)] = total;
+      const std::int64_t n = out.group_count[uz(q)];
+      out.group_count[uz(q)] = total;
       total += n;
     }
   }
@@ -265,7 +291,7 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
   w.pool.run_chunks(chunks, 1, [&](int, std::int64_t k, std::int64_t, std::int64_t) {
     auto& offset = w.chunks[uz(k)].group_count;
     auto [c, end] = chunk_contacts(k);
-    for (; c != end; ++c) w.contacts[uz(offset[c->group]++)] = *c;
+    for (; c != end; ++c) w.contacts[uz(offset[uz(key(*c))]++)] = *c;
   }, min_chunks);
 }
 
@@ -278,6 +304,10 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
   const int passes = every_contact ? 4 : 2;
   const double D = m.contact_distance_m;
   const double deep = -0.25 * D;  // a constraint below this still needs passes
+  // Tracked contacts find their closest points at every visit while the pile moves fast (a
+  // landing: 1000 x 40 had 1 to 8 interpenetrating pairs in several steps with them found once
+  // per pass or substep), else once per substep, a group's together (track_closest).
+  const bool per_visit = every_contact;
   const double wi = m.inv_mass;
   std::int32_t active = 0;
   // Tool contacts: `first` marks the contacts and the masses the tools hold; later passes only
@@ -331,7 +361,7 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
   auto every = [&](int worker, int g, bool first) {
     for (auto k = w.contact_group[uz(g)]; k < w.contact_group[uz(g) + 1]; ++k) {
       Contact& c = w.contacts[uz(k)];
-      const double C = contact_gap(m, st, c, c.ia, c.ib);
+      const double C = per_visit && c.tracked ? tracked_gap(m, st, c) : contact_gap(m, st, c);
       if (first) w.contact_active[uz(k)] = 0;
       if (C >= 0.0) continue;
       if (!first && C < deep) ++w.workers[uz(worker)].deep;
@@ -342,34 +372,40 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
   tools_pass(true);
   for (auto& wb : w.workers) wb.count = 0;
   w.active_count.fill({});
-  for_each_group(w, [&](int worker, int g) { every(worker, g, true); });
+  for_each_group(w, [&](int worker, int g) {
+    if (!per_visit) track_closest(m, st, w, g);  // tracked contacts: this substep's closest points
+    every(worker, g, true);
+  });
   // Later passes: in a pile one pass leaves a noodle squeezed between two others (or a tool)
   // pushed back in by the second correction (stacks converge slowly under Gauss-Seidel). While
   // the pile moves fast (`every_contact`) corrections are large and reach contacts the first
   // pass left inactive, so every contact is visited again; otherwise the active ones suffice.
-  auto later_pass = [&](bool last, bool all) {
+  auto later_pass = [&](bool all) {
     tools_pass(false);
     for (auto& wb : w.workers) wb.deep = 0;
     for_each_group(w, [&](int worker, int g) {
       if (all) {
         every(worker, g, false);
-        // The copies of tracked contacts catch up with the points and normals these passes
-        // moved (the velocities read the copies).
-        if (last)
-          for (ActiveContact* a = active_begin(w, g); a != active_end(w, g); ++a)
-            if (a->c.tracked) a->c = w.contacts[uz(a->k)];
+        // The copies of tracked contacts follow the points and normals this pass moved (the
+        // velocities read the copies).
+        for (ActiveContact* a = active_begin(w, g); a != active_end(w, g); ++a)
+          if (a->c.tracked) a->c = w.contacts[uz(a->k)];
         return;
       }
       std::int64_t n = 0;
       for (ActiveContact* a = active_begin(w, g); a != active_end(w, g); ++a) {
-        // While every pass visits every contact the list's contacts are the ones kept current.
-        Contact& c = every_contact ? w.contacts[uz(a->k)] : a->c;
-        const double C = contact_gap(m, st, c, c.ia, c.ib);
-        if (C < 0.0) push(c, C);
+        if (per_visit && a->c.tracked) {
+          // Kept current in the list, which later passes over every contact read.
+          Contact& c = w.contacts[uz(a->k)];
+          const double C = tracked_gap(m, st, c);
+          if (C < 0.0) push(c, C);
+          n += C < deep ? 1 : 0;
+          a->c = c;
+          continue;
+        }
+        const double C = contact_gap(m, st, a->c);
+        if (C < 0.0) push(a->c, C);
         n += C < deep ? 1 : 0;
-        // A tracked contact's points and normal carry over to the next substep's first pass
-        // (or, while the list is kept current, to the copy the velocities read).
-        if (last && c.tracked) (every_contact ? a->c : w.contacts[uz(a->k)]) = c;
       }
       w.workers[uz(worker)].deep += n;
     });
@@ -378,14 +414,14 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
     return still;
   };
   std::int64_t still = 0;
-  for (int pass = 1; pass < passes; ++pass) still = later_pass(pass + 1 == passes, every_contact);
+  for (int pass = 1; pass < passes; ++pass) still = later_pass(every_contact);
   // A contact still deeper than a quarter of D in the last pass (a chopstick or the floor
   // squeezing noodles together, or a stack landing hard) gets more passes over the active
   // contacts, up to kExtraPasses, until none is: Gauss-Seidel converges slowly through a
   // squeezed chain, and one such pair would otherwise end the substep interpenetrating. The
   // test is on integer counts, so every thread count makes the same passes.
   for (int extra = 0; extra < kExtraPasses && still > 0; ++extra) {
-    still = later_pass(true, false);  // the active contacts: the deep ones are among them
+    still = later_pass(false);  // the active contacts: the deep ones are among them
     if (w.profiling) ++w.times.extra_passes;
   }
   for (const auto& wb : w.workers) active += static_cast<std::int32_t>(wb.count);

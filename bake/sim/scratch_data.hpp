@@ -170,7 +170,8 @@ struct ChunkOut {
   std::int32_t worker = 0;
   std::int64_t contacts_begin = 0, contacts_end = 0;  ///< in that worker's `contacts`
   std::int64_t pairs_begin = 0, pairs_end = 0;        ///< in that worker's `pairs`
-  std::array<std::int64_t, kContactGroups> group_count{};  ///< contacts per solve group, then offsets
+  /// Contacts per solve group and kind (index 2 g + tracked), then offsets.
+  std::array<std::int64_t, 2 * kContactGroups> group_count{};
 };
 
 /// Per-worker outputs, merged in worker order.
@@ -224,6 +225,7 @@ struct Scratch::Impl {
   std::vector<Contact> contacts;       ///< the noodle contacts being solved, by group, each
                                        ///< group in pair order
   std::array<std::int64_t, kContactGroups + 1> contact_group{};  ///< first contact of each group
+  std::array<std::int64_t, kContactGroups> contact_tracked{};    ///< first tracked contact of each (they come last)
   std::vector<ActiveContact> active;   ///< per group, from its first contact's index: the
                                        ///< contacts the position passes of this substep acted
                                        ///< on, in the order they became active
