@@ -141,8 +141,10 @@ void group_contacts(const Model& model, const State& state, Scratch::Impl& w);
 /// barycentric weights (Gauss-Seidel): tool contacts, the noodle contacts group by group (each
 /// group in pair order), then a second pass over the tool contacts and the noodle contacts the
 /// first acted on or, with `every_contact` (some mass moves more than D this step), three more
-/// passes over the tool contacts and every noodle contact. Tracked contacts (Contact::tracked)
-/// follow their segments' current closest points.
+/// passes over the tool contacts and every noodle contact; then up to four more over the tool
+/// contacts and the active noodle contacts while one is deeper than D/4. Tracked contacts
+/// (Contact::tracked) follow their segments' current closest points: found at the substep's
+/// start, or with `every_contact` at every visit.
 void impulse_positions(const Model& model, State& state, Scratch::Impl& w, bool every_contact);
 /// Impulse model, velocity part: restitution e along the normal and Coulomb friction.
 void impulse_velocities(const Model& model, State& state, Scratch::Impl& w);
