@@ -1,7 +1,10 @@
 #include "atlas/staged_path.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <system_error>
 
 #include "atlas/diagnostics.hpp"
@@ -19,6 +22,44 @@ fs::path StagedPath::staging_path_for(const fs::path& final_path, const std::str
   return final_path.parent_path() / name;
 }
 
+bool sync_to_disk(const fs::path& path, std::string& error) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    error = std::strerror(errno);
+    return false;
+  }
+  const int rc = ::fsync(fd);
+  const int err = errno;
+  ::close(fd);
+  // A file system that cannot sync (EINVAL, EROFS: a read-only or special one) has nothing
+  // more to make durable.
+  if (rc != 0 && err != EINVAL && err != EROFS && err != ENOTSUP) {
+    error = std::strerror(err);
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+// Makes a staged output durable before it is renamed into place: every file of it, then every
+// directory (their entries), so that a power cut after the rename never leaves a finished name
+// over missing data.
+void sync_tree(const fs::path& path, const fs::path& final_path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    for (const fs::directory_entry& e : fs::directory_iterator(path, ec)) sync_tree(e.path(), final_path);
+  } else if (!fs::is_regular_file(path, ec)) {
+    return;
+  }
+  std::string error;
+  if (!sync_to_disk(path, error)) {
+    fail_io(final_path.string(), "cannot flush the output to disk: " + error, "check the disk and its free space, then run again");
+  }
+}
+
+}  // namespace
+
 StagedPath::StagedPath(fs::path final_path, const std::string& suffix)
     : final_(std::move(final_path)), temp_(staging_path_for(final_, suffix)) {}
 
@@ -32,6 +73,18 @@ void StagedPath::discard() {
 }
 
 void StagedPath::commit() {
+  sync_tree(temp_, final_);
+  commit_rename();
+  // The rename itself is durable once the directory holding both names is.
+  fs::path parent = final_.parent_path();
+  if (parent.empty()) parent = ".";
+  std::string error;
+  if (!sync_to_disk(parent, error)) {
+    fail_io(final_.string(), "cannot flush the output's directory to disk: " + error, "check the disk, then run again");
+  }
+}
+
+void StagedPath::commit_rename() {
   std::error_code ec;
   if (fs::is_directory(temp_) && fs::exists(final_)) {
     // rename(2) cannot replace a non-empty directory: move the old one aside first.

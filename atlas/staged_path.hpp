@@ -4,12 +4,17 @@
 /// it is complete, so a crash, a full disk or Ctrl-C never leaves an output that looks finished.
 
 #include <filesystem>
+#include <string>
 
 namespace np {
 
 /// A staging path next to `final_path`: `<dir>/.<name><suffix>`. Write everything to `temp()`,
 /// then `commit()`. If the object is destroyed uncommitted the staging path is removed, unless
 /// `keep()` was called (a bake keeps its partial file so `--resume` can continue it).
+/// fsync(2) of the file or directory at `path`; false with `error` set when it cannot be
+/// opened or the sync fails (a file system that cannot sync at all counts as done).
+bool sync_to_disk(const std::filesystem::path& path, std::string& error);
+
 class StagedPath {
  public:
   explicit StagedPath(std::filesystem::path final_path, const std::string& suffix = ".partial");
@@ -20,8 +25,9 @@ class StagedPath {
   const std::filesystem::path& temp() const { return temp_; }
   const std::filesystem::path& final_path() const { return final_; }
 
-  /// Renames the staging path onto the final path, replacing what was there (a directory is
-  /// replaced whole). Throws `UserError` (exit 3) if the rename fails.
+  /// Flushes the staging path to disk (fsync of every file and directory in it), renames it
+  /// onto the final path, replacing what was there (a directory is replaced whole), and flushes
+  /// the parent directory. Throws `UserError` (exit 3) if a flush or the rename fails.
   void commit();
   /// Leaves the staging path on disk when destroyed uncommitted.
   void keep() { keep_ = true; }
@@ -33,6 +39,8 @@ class StagedPath {
                                                 const std::string& suffix = ".partial");
 
  private:
+  void commit_rename();
+
   std::filesystem::path final_;
   std::filesystem::path temp_;
   bool committed_ = false;

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <string>
 
 #include "atlas/diagnostics.hpp"
 #include "atlas/staged_path.hpp"
@@ -57,4 +58,32 @@ TEST_CASE("an output directory that does not exist is an I/O error", "[staged]")
     CHECK(e.code() == np::ExitCode::kIo);
     CHECK(std::string(e.what()).find("does not exist") != std::string::npos);
   }
+}
+
+TEST_CASE("sync_to_disk flushes files and directories and names a missing path", "[staged]") {
+  np::test::TempDir dir;
+  const fs::path file = dir / "frame.png";
+  std::ofstream(file) << "pixels";
+  std::string error;
+  CHECK(np::sync_to_disk(file, error));
+  CHECK(np::sync_to_disk(dir.path(), error));
+  CHECK(error.empty());
+  CHECK_FALSE(np::sync_to_disk(dir / "missing", error));
+  CHECK(error == "No such file or directory");
+}
+
+TEST_CASE("a committed nested directory arrives whole", "[staged]") {
+  // commit() syncs every file and directory of the staged tree before the rename.
+  np::test::TempDir dir;
+  const fs::path final_path = dir / "atlas";
+  {
+    np::StagedPath staged(final_path);
+    fs::create_directories(staged.temp() / "frames");
+    std::ofstream(staged.temp() / "atlas.json") << "{}";
+    std::ofstream(staged.temp() / "frames" / "0.png") << "p";
+    staged.commit();
+  }
+  CHECK(fs::file_size(final_path / "atlas.json") == 2);
+  CHECK(fs::file_size(final_path / "frames" / "0.png") == 1);
+  CHECK_FALSE(fs::exists(np::StagedPath::staging_path_for(final_path)));
 }
