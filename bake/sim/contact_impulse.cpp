@@ -106,7 +106,8 @@ constexpr std::size_t kMinParallelContacts = 2048;
 // `blocks` runs of an even number of slabs, and each block's worker solves its interiors, then
 // its inner even boundaries, then its inner odd ones, with no barrier in between; the boundaries
 // between blocks (odd ones: they share no mass) and the rest follow on the calling thread.
-// One barrier per pass instead of one per phase: 200 x 24 makes about 30 passes a step.
+// One barrier per pass instead of three: a substep makes three passes or more (two position
+// passes and the velocities), so 200 x 24 waited at 12 fewer barriers a step.
 template <class F>
 void for_each_group(Scratch::Impl& w, F&& f) {
   static_assert(kContactSlabs % 2 == 0);
@@ -174,7 +175,7 @@ inline double contact_gap(const Model& m, const State& st, const Contact& c) {
 // Tracked contacts of group g move their points and normal to the current closest points, all
 // at once (closest_in_batches), unless the axes have passed each other (offset against the
 // normal the contact had), when they keep the normal and are pushed back along it.
-void track_closest(const Model&, const State& st, Scratch::Impl& w, int g) {
+void track_closest(const State& st, Scratch::Impl& w, int g) {
   Contact* cs = w.contacts.data();
   closest_in_batches(w.contact_tracked[uz(g)], w.contact_group[uz(g) + 1],
                      [&](std::int64_t k, const double*& pa, const double*& pb) {
@@ -304,9 +305,9 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
   const int passes = every_contact ? 4 : 2;
   const double D = m.contact_distance_m;
   const double deep = -0.25 * D;  // a constraint below this still needs passes
-  // Tracked contacts find their closest points at every visit while the pile moves fast (a
-  // landing: 1000 x 40 had 1 to 8 interpenetrating pairs in several steps with them found once
-  // per pass or substep), else once per substep, a group's together (track_closest).
+  // Tracked contacts find their closest points at every visit while the pile moves fast (in the
+  // 1000 x 40 landing, with them found once per pass or once per substep, frames ended with 1
+  // and 3 interpenetrating pairs), else once per substep, a group's together (track_closest).
   const bool per_visit = every_contact;
   const double wi = m.inv_mass;
   std::int32_t active = 0;
@@ -373,7 +374,7 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
   for (auto& wb : w.workers) wb.count = 0;
   w.active_count.fill({});
   for_each_group(w, [&](int worker, int g) {
-    if (!per_visit) track_closest(m, st, w, g);  // tracked contacts: this substep's closest points
+    if (!per_visit) track_closest(st, w, g);  // tracked contacts: this substep's closest points
     every(worker, g, true);
   });
   // Later passes: in a pile one pass leaves a noodle squeezed between two others (or a tool)
