@@ -1,11 +1,8 @@
 // ClipWriter: streams clip.h5 frame by frame, with checkpoints and resume (docs/clip-format.md).
-#include <unistd.h>
-
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 
 #include "atlas/diagnostics.hpp"
+#include "atlas/staged_path.hpp"
 #include "bake/clip/clip_io.hpp"
 #include "bake/clip/h5_handle.hpp"
 
@@ -313,13 +310,8 @@ void ClipWriter::write_checkpoint(const Checkpoint& cp) {
     fail_write(m.path, "/checkpoint", "cannot write the checkpoint");
   }
   // On disk, not only in the page cache: a power cut after this still resumes from here.
-  void* handle = nullptr;
-  if (H5Fget_vfd_handle(f, H5P_DEFAULT, &handle) >= 0 && handle != nullptr) {
-    const int rc = ::fsync(*static_cast<int*>(handle));  // the default (sec2) driver's descriptor
-    if (rc != 0 && errno != EINVAL && errno != EROFS && errno != ENOTSUP) {
-      fail_write(m.path, "/checkpoint", std::string("cannot flush the checkpoint to disk: ") + std::strerror(errno));
-    }
-  }
+  std::string error;
+  if (!sync_to_disk(m.path, error)) fail_write(m.path, "/checkpoint", "cannot flush the checkpoint to disk: " + error);
 }
 
 namespace {
