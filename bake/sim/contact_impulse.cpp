@@ -153,14 +153,12 @@ inline double contact_gap(const Model& m, const State& st, const Contact& c) {
   return c.normal().dot(lerp(st.x, c.ia, c.s) - lerp(st.x, c.ib, c.t)) - m.contact_distance_m;
 }
 
-// A tracked contact's constraint while the pile moves fast, at every visit: its points and
-// normal first move to the current closest points, unless the axes have passed each other
-// (offset against the normal the contact had), when it keeps the normal and pushes them back
-// along it (as track_closest). Out of line: few contacts take it.
-[[gnu::noinline]] double tracked_gap(const Model& m, const State& st, Contact& c) {
-  double s = 0.0, t = 0.0, d[3];
-  const double d2 = closest_params(st.x, c.ia, c.ib, s, t, d);
-  const Eigen::Vector3d delta(d[0], d[1], d[2]);
+// A tracked contact follows closest points s, t (delta = p_a - p_b, d2 its squared length):
+// its points move there, and its normal too unless the axes have passed each other (offset
+// against the normal the contact had), when it keeps the normal and pushes them back along it.
+// Returns its constraint there.
+inline double follow_closest(const Model& m, Contact& c, double s, double t, const Eigen::Vector3d& delta,
+                             double d2) {
   const double along = c.normal().dot(delta);
   c.s = static_cast<float>(s);
   c.t = static_cast<float>(t);
@@ -172,10 +170,17 @@ inline double contact_gap(const Model& m, const State& st, const Contact& c) {
   return along - m.contact_distance_m;
 }
 
-// Tracked contacts of group g move their points and normal to the current closest points, all
-// at once (closest_in_batches), unless the axes have passed each other (offset against the
-// normal the contact had), when they keep the normal and are pushed back along it.
-void track_closest(const State& st, Scratch::Impl& w, int g) {
+// A tracked contact's constraint while the pile moves fast, at every visit: it follows the
+// current closest points first. Out of line: few contacts take it.
+[[gnu::noinline]] double tracked_gap(const Model& m, const State& st, Contact& c) {
+  double s = 0.0, t = 0.0, d[3];
+  const double d2 = closest_params(st.x, c.ia, c.ib, s, t, d);
+  return follow_closest(m, c, s, t, Eigen::Vector3d(d[0], d[1], d[2]), d2);
+}
+
+// Tracked contacts of group g follow the current closest points, all at once
+// (closest_in_batches), at a substep's start.
+void track_closest(const Model& m, const State& st, Scratch::Impl& w, int g) {
   Contact* cs = w.contacts.data();
   closest_in_batches(w.contact_tracked[uz(g)], w.contact_group[uz(g) + 1],
                      [&](std::int64_t k, const double*& pa, const double*& pb) {
@@ -184,12 +189,8 @@ void track_closest(const State& st, Scratch::Impl& w, int g) {
                        return true;
                      },
                      [&](std::int64_t k, const ClosestBatch& r, int j) {
-                       Contact& c = cs[k];
                        const Eigen::Vector3d delta(r.delta[0][j], r.delta[1][j], r.delta[2][j]);
-                       c.s = static_cast<float>(r.s[j]);
-                       c.t = static_cast<float>(r.t[j]);
-                       if (c.normal().dot(delta) > 0.0 && r.d2[j] > 1e-24)
-                         c.n = (delta / std::sqrt(r.d2[j])).cast<float>();
+                       follow_closest(m, cs[k], r.s[j], r.t[j], delta, r.d2[j]);
                      });
 }
 
@@ -374,7 +375,7 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
   for (auto& wb : w.workers) wb.count = 0;
   w.active_count.fill({});
   for_each_group(w, [&](int worker, int g) {
-    if (!per_visit) track_closest(st, w, g);  // tracked contacts: this substep's closest points
+    if (!per_visit) track_closest(m, st, w, g);  // tracked contacts: this substep's closest points
     every(worker, g, true);
   });
   // Later passes: in a pile one pass leaves a noodle squeezed between two others (or a tool)
@@ -395,18 +396,14 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
       }
       std::int64_t n = 0;
       for (ActiveContact* a = active_begin(w, g); a != active_end(w, g); ++a) {
-        if (per_visit && a->c.tracked) {
-          // Kept current in the list, which later passes over every contact read.
-          Contact& c = w.contacts[uz(a->k)];
-          const double C = tracked_gap(m, st, c);
-          if (C < 0.0) push(c, C);
-          n += C < deep ? 1 : 0;
-          a->c = c;
-          continue;
-        }
-        const double C = contact_gap(m, st, a->c);
-        if (C < 0.0) push(a->c, C);
+        // A contact followed at every visit is kept current in the list (which later passes
+        // over every contact read) and copied for the velocities.
+        const bool follow = per_visit && a->c.tracked;
+        Contact& c = follow ? w.contacts[uz(a->k)] : a->c;
+        const double C = follow ? tracked_gap(m, st, c) : contact_gap(m, st, c);
+        if (C < 0.0) push(c, C);
         n += C < deep ? 1 : 0;
+        if (follow) a->c = c;
       }
       w.workers[uz(worker)].deep += n;
     });

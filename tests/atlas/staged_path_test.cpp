@@ -73,7 +73,8 @@ TEST_CASE("sync_to_disk flushes files and directories and names a missing path",
 }
 
 TEST_CASE("a committed nested directory arrives whole", "[staged]") {
-  // commit() syncs every file and directory of the staged tree before the rename.
+  // commit() syncs every file and directory of the staged tree before the rename: a tree with a
+  // subdirectory must still commit whole (whether the data reached the platter is not seen here).
   np::test::TempDir dir;
   const fs::path final_path = dir / "atlas";
   {
