@@ -4,13 +4,17 @@
 // random wavy polyline at a random place and heading; a 2-D occupancy grid of cell edge 2.5 D
 // rejects placements closer than about 1.25 D to a noodle already in the layer (samples every
 // cell/2 along each segment, 3 x 3 neighbourhood). Layers are at least 1.5 D apart, so no two
-// noodles start in contact. When a noodle finds no room in the current layer, a new one opens.
+// noodles start in contact. A shape that comes back near itself (a wavy noodle can loop) is
+// rejected too. When a noodle finds no room in the current layer, a new one opens; the first
+// noodle of a layer that does not fit the placement radius (longer than the pan is wide) is laid
+// as a walk that turns back from the rim instead, so it keeps its segment lengths.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "bake/sim/model_data.hpp"
 #include "bake/sim/rng.hpp"
+#include "bake/sim/segment_distance.hpp"
 #include "bake/sim/step_phases.hpp"
 
 namespace np::sim {
@@ -60,6 +64,48 @@ void make_shape(const Model& m, Rng& rng, std::vector<Eigen::Vector2d>& pts) {
   for (auto& p : pts) p -= c;
 }
 
+// True when no two non-adjacent segments of the flat polyline `pts` come closer than
+// `clearance` (segments i and i + 2 of a straight noodle are one segment length apart, so the
+// caller keeps the clearance below that). Segments whose midpoints are farther apart than
+// their half lengths plus the clearance are skipped before the exact test.
+bool clear_of_itself(const std::vector<Eigen::Vector2d>& pts, double clearance) {
+  auto lift = [](const Eigen::Vector2d& p) { return Eigen::Vector3d(p.x(), p.y(), 0.0); };
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+    for (std::size_t j = i + 2; j + 1 < pts.size(); ++j) {
+      const double reach = 0.5 * ((pts[i + 1] - pts[i]).norm() + (pts[j + 1] - pts[j]).norm()) + clearance;
+      if ((0.5 * (pts[i] + pts[i + 1] - pts[j] - pts[j + 1])).squaredNorm() >= reach * reach) continue;
+      if (closest_points(lift(pts[i]), lift(pts[i + 1]), lift(pts[j]), lift(pts[j + 1])).distance < clearance)
+        return false;
+    }
+  return true;
+}
+
+// A flat noodle inside the disc of radius `spread` about the pan axis: a wavy walk (as
+// make_shape) from a random point of the inner half, whose heading turns back from the rim by
+// the smallest multiple of 15 degrees, either way, that keeps the next point inside. False when
+// no heading does (a disc narrower than a segment).
+bool confined_shape(const Model& m, Rng& rng, double spread, std::vector<Eigen::Vector2d>& pts) {
+  const int n = m.spec.noodles.masses_per_noodle;
+  const double l0 = m.rest_length_m.empty() ? 0.0 : m.rest_length_m[0];
+  const double turn = m.spec.placement.curl * 2.0 * std::sqrt(1.0 / std::max(n - 1, 1));
+  const double rad = 0.5 * spread * std::sqrt(rng.uniform());
+  const double phi = rng.uniform(0.0, 2.0 * std::numbers::pi);
+  double heading = rng.uniform(0.0, 2.0 * std::numbers::pi);
+  pts.assign(uz(n), Eigen::Vector2d(rad * std::cos(phi), rad * std::sin(phi)));
+  constexpr double kStep = std::numbers::pi / 12.0;
+  for (int k = 1; k < n; ++k) {
+    heading += turn * rng.uniform(-1.0, 1.0);
+    bool inside = false;
+    for (int q = 0; q <= 24 && !inside; ++q) {
+      const double h = heading + (q % 2 == 0 ? 1.0 : -1.0) * ((q + 1) / 2) * kStep;
+      const Eigen::Vector2d next = pts[uz(k - 1)] + l0 * Eigen::Vector2d(std::cos(h), std::sin(h));
+      if (next.norm() <= spread) pts[uz(k)] = next, heading = h, inside = true;
+    }
+    if (!inside) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 State initial_state(const Model& m) {
@@ -78,6 +124,10 @@ State initial_state(const Model& m) {
   const double spread = std::clamp(m.spec.placement.radius_fraction, 1e-3, 1.0) * R;
   const double spacing = std::max(m.spec.placement.layer_spacing_m, 1.5 * D);
   const int n = m.spec.noodles.masses_per_noodle;
+  const double l0 = m.rest_length_m.empty() ? 0.0 : m.rest_length_m[0];
+  // What a shape keeps from itself: 1.25 D like two noodles of a layer, unless its segments are
+  // too short for that (segments i and i + 2 bend closer than one segment length).
+  const double self_clearance = std::min(1.25 * D, 0.9 * l0);
 
   LayerGrid grid;
   grid.cell = 2.5 * D;
@@ -103,11 +153,20 @@ State initial_state(const Model& m) {
           placed[k] = c + shape[k];
           inside = inside && placed[k].norm() <= spread;
         }
-        // The first noodle of a layer always fits: pull it inside if the pan is too small.
-        if (!inside && in_layer > 0) continue;
-        if (!inside) {
-          for (auto& p : placed)
-            if (p.norm() > R) p *= R / p.norm();
+        // The first noodle of a layer always fits. When the pan is too small for its shape (or
+        // the shape loops), a walk that turns back from the rim; failing that (a pan narrower
+        // than a few segments), it is pulled inside, shortening the segments that stuck out.
+        const bool fits = inside && clear_of_itself(placed, self_clearance);
+        if (!fits && in_layer > 0) continue;
+        if (!fits) {
+          bool laid = false;
+          for (int tries = 0; tries < kAttemptsPerLayer && !laid; ++tries)
+            laid = confined_shape(m, rng, spread, placed) && clear_of_itself(placed, self_clearance);
+          if (!laid) {
+            for (std::size_t k = 0; k < shape.size(); ++k) placed[k] = c + shape[k];
+            for (auto& p : placed)
+              if (p.norm() > R) p *= R / p.norm();
+          }
         }
         cells.clear();
         for (std::size_t k = 0; k + 1 < placed.size(); ++k) {
