@@ -42,8 +42,8 @@ tools:
     height_m: 0.08
     path:
       kind: random_walk
-      center_m: [0.0, 0.0]
-      bound_m: 0.11      # stays within 11 cm of the centre
+      center_m: [0.0, 0.09]  # off the figure-eight's centre, where that one starts
+      bound_m: 0.06      # stays within 6 cm of center_m (the two never close to under 1 cm)
       speed_m_s: 0.15    # mean speed, m/s
 
 solver:

@@ -6,4 +6,4 @@ add_library(np_scene
   source_map.cpp
 )
 target_include_directories(np_scene PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(np_scene PUBLIC np_atlas PRIVATE np_warnings)
+target_link_libraries(np_scene PUBLIC np_atlas PRIVATE np_sim np_warnings)

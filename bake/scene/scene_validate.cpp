@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "bake/scene/scene.hpp"
+#include "bake/sim/model.hpp"
 
 namespace np::bake {
 namespace {
@@ -105,6 +106,26 @@ class Checker {
     }
   }
 
+  // Two chopsticks are solid: they must not overlap, nor close to less than a noodle diameter,
+  // where a noodle caught between them could only be crushed (tools are infinite-mass bodies).
+  // Their paths do not depend on the noodles, so the simulation's own tool moves tell exactly
+  // (sim::closest_tool_approach); it needs an otherwise valid scene.
+  void tools_apart() {
+    if (s_.model.tools.size() < 2 || !d_.empty()) return;
+    const auto model = sim::compile_model(s_.model);
+    const sim::ToolApproach t = sim::closest_tool_approach(*model);
+    const double D = s_.model.contact.distance_m > 0.0 ? s_.model.contact.distance_m : s_.model.noodles.diameter_m;
+    if (!(t.gap_m < D)) return;
+    const std::string a = "tools[" + std::to_string(t.a) + "]";
+    const std::string b = "tools[" + std::to_string(t.b) + "]";
+    report(b + ".path",
+           a + " and " + b + (t.gap_m < 0.0 ? " overlap by " + num(-1e3 * t.gap_m) + " mm"
+                                             : " come within " + num(1e3 * t.gap_m) + " mm of each other") +
+               " at t = " + num(t.at_s) + " s (less than the contact distance " + num(1e3 * D) +
+               " mm): noodles between them would be crushed",
+           "move the two paths apart, keeping the chopsticks' surfaces at least " + num(1e3 * D) + " mm apart");
+  }
+
  private:
   void keyframes(const sim::ToolSpec& t, const std::string& key, double room) {
     for (std::size_t k = 0; k < t.keyframes.size(); ++k) {
@@ -135,6 +156,7 @@ void validate_scene(const Scene& scene, Diagnostics& diag) {
   c.noodles();
   c.timing();
   c.tools();
+  c.tools_apart();
 }
 
 }  // namespace np::bake

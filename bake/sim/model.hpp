@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -114,6 +115,16 @@ struct PhaseTimes {
 };
 void set_profiling(Scratch& scratch, bool on);
 PhaseTimes phase_times(Scratch& scratch);
+
+/// Where two tools come closest over the scene's duration, sampled at every substep.
+struct ToolApproach {
+  double gap_m = std::numeric_limits<double>::infinity();  ///< m, between the two surfaces (< 0: overlap)
+  double at_s = 0.0;  ///< s, when
+  int a = -1, b = -1; ///< the two tools (a < b); -1 with fewer than two tools
+};
+/// The paths do not depend on the noodles, so this is exactly what `step` will make of them:
+/// noodles caught between two tools closing to a narrow gap can only be crushed.
+ToolApproach closest_tool_approach(const Model& model);
 
 /// Centre of gravity of all masses, m.
 Eigen::Vector3d centroid(const State& state);

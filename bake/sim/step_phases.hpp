@@ -37,6 +37,8 @@ void tool_sweeps(const Model& model, const State& state, Scratch::Impl& w);
 /// Moves every tool to its path position at time `t_end_s` (the substep's end); the random walk
 /// advances by one substep from the RNG in State. Sets w.tool_prev.
 void advance_tools(const Model& model, State& state, Scratch::Impl& w, double t_end_s);
+/// advance_tools without the scratch (w.tool_prev is not set).
+void move_tools(const Model& model, State& state, double t_end_s);
 
 // ---- broad phase (broadphase_*.cpp) ----
 /// The box of the segment from p to q (three doubles each), grown by `grow` on every side.

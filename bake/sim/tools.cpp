@@ -65,6 +65,10 @@ void initial_tools(const Model& m, State& st) {
 
 void advance_tools(const Model& m, State& st, Scratch::Impl& w, double t_end_s) {
   w.tool_prev = st.tool;
+  move_tools(m, st, t_end_s);
+}
+
+void move_tools(const Model& m, State& st, double t_end_s) {
   const double h = m.h_s;
   for (int k = 0; k < m.tools; ++k) {
     const ToolSpec& t = m.spec.tools[uz(k)];
@@ -129,6 +133,25 @@ void tool_sweeps(const Model& m, const State& st, Scratch::Impl& w) {
     }
     w.tool_sweep[uz(k)] = {lo.x(), lo.y(), hi.x(), hi.y()};
   }
+}
+
+ToolApproach closest_tool_approach(const Model& m) {
+  ToolApproach out;
+  if (m.tools < 2) return out;
+  // The tools' paths do not depend on the noodles: from the initial state's tools and RNG
+  // (drawn after the placement), the same moves step() makes, substep by substep.
+  State st = initial_state(m);
+  const auto substeps = static_cast<std::int64_t>(std::ceil(m.spec.duration_s / m.h_s - 1e-9));
+  for (std::int64_t k = 0; k <= substeps; ++k) {
+    if (k > 0) move_tools(m, st, static_cast<double>(k) * m.h_s);
+    for (int a = 0; a < m.tools; ++a)
+      for (int b = a + 1; b < m.tools; ++b) {
+        const double gap = (st.tool.col(a) - st.tool.col(b)).head<2>().norm() - m.spec.tools[uz(a)].radius_m -
+                           m.spec.tools[uz(b)].radius_m;
+        if (gap < out.gap_m) out = {gap, static_cast<double>(k) * m.h_s, a, b};
+      }
+  }
+  return out;
 }
 
 }  // namespace np::sim

@@ -75,7 +75,7 @@ TEST_CASE("every key is read into the spec") {
       "  - {kind: chopstick, radius_m: 0.005, height_m: 0.07,"
       " path: {kind: circle, center_m: [0.01, 0.02], radius_m: 0.05, period_s: 3}}\n"
       "  - {radius_m: 0.004, path: {kind: keyframes, keyframes: [[0, 0, 0], [1, 0.05, 0.01]]}}\n"
-      "  - {path: {kind: random_walk, bound_m: 0.08, speed_m_s: 0.2, turn_rate: 2}}\n"
+      "  - {path: {kind: random_walk, center_m: [0.0, -0.12], bound_m: 0.07, speed_m_s: 0.2, turn_rate: 2}}\n"
       "solver: {integrator: symplectic_euler, dt_s: 0.001, substeps: 2, iterations: 3, gravity_m_s2: 9.8}\n"
       "output: {checkpoint_every_s: 0.5}\n");
   INFO((l.diag.items().empty() ? std::string() : np::format(l.diag.items().front())));
@@ -96,7 +96,8 @@ TEST_CASE("every key is read into the spec") {
   REQUIRE(m.tools[0].period_s == 3.0);
   REQUIRE(m.tools[1].keyframes.size() == 2);
   REQUIRE(m.tools[1].keyframes[1].x_m == 0.05);
-  REQUIRE(m.tools[2].radius_path_m == 0.08);
+  REQUIRE(m.tools[2].radius_path_m == 0.07);
+  REQUIRE(m.tools[2].center_y_m == -0.12);
   REQUIRE(m.tools[2].turn_rate == 2.0);
   REQUIRE(m.solver.integrator == np::sim::Integrator::kSymplecticEuler);
   REQUIRE(m.solver.iterations == 3);
@@ -211,6 +212,30 @@ TEST_CASE("a tool path that leaves the pan") {
   require_at(d, 4, 57, "tools[0].path.radius_m");
   REQUIRE(contains(d.message, "0.1 m from the pan axis"));
   REQUIRE(contains(d.fix, "0.09 m"));
+}
+
+TEST_CASE("two tools that overlap or close on each other are reported at the later one's path") {
+  // Two default chopsticks: random walks that both start at the pan's centre.
+  np::Diagnostic d = single_error("tools:\n  - kind: chopstick\n  - kind: chopstick\n");
+  require_at(d, 3, 5, "tools[1].path");
+  REQUIRE(contains(d.message, "tools[0] and tools[1] overlap by 8 mm at t = 0 s"));
+  REQUIRE(contains(d.fix, "move the two paths apart"));
+  // A circle (radius 5 cm, 2 s a turn, from (0.05, 0)) runs through a tool keyframed to stand at
+  // (0, 0.05): a quarter turn later, at t = 0.5 s, their axes coincide.
+  d = single_error(
+      "scene: {duration_s: 1.0}\n"
+      "tools:\n"
+      "  - path: {kind: keyframes, keyframes: [[0, 0, 0.05]]}\n"
+      "  - path: {kind: circle, radius_m: 0.05, period_s: 2.0}\n");
+  require_at(d, 4, 11, "tools[1].path");
+  REQUIRE(contains(d.message, "overlap by 8 mm at t = 0.5 s"));
+  // The same circle with the other tool 10.8 cm out: 5 cm apart at the closest, accepted.
+  Loaded ok = load(
+      "tools:\n"
+      "  - path: {kind: keyframes, keyframes: [[0, 0, 0.108]]}\n"
+      "  - path: {kind: circle, radius_m: 0.05, period_s: 2.0}\n");
+  INFO((ok.diag.items().empty() ? std::string() : np::format(ok.diag.items().front())));
+  REQUIRE(ok.scene.has_value());
 }
 
 TEST_CASE("keyframes out of order or outside the pan are each reported at their own row") {

@@ -135,3 +135,33 @@ TEST_CASE("tool contacts from the step's candidate segments equal a scan of ever
   CHECK(contacts > 100);                                          // the tools did touch noodles
   CHECK(fewest < static_cast<std::size_t>(m->segments) / 2);      // and the prefilter did filter
 }
+
+TEST_CASE("closest_tool_approach finds where two tools come closest", "[tools]") {
+  // A circle of 5 cm radius about the pan's centre (from (0.05, 0), 2 s a turn) and a tool
+  // standing at (0.1, 0): their surfaces are 10 - 5 - 0.8 = 4.2 cm apart at t = 0, 2 s, ...
+  ModelSpec spec = test::small_scene(4, 4);
+  spec.duration_s = 3.0;
+  ToolSpec still;
+  still.path = PathKind::kKeyframes;
+  still.keyframes = {{0.0, 0.1, 0.0}};
+  ToolSpec circle;
+  circle.path = PathKind::kCircle;
+  circle.radius_path_m = 0.05;
+  circle.period_s = 2.0;
+  spec.tools = {still, circle};
+  auto m = compile_model(spec);
+  ToolApproach t = closest_tool_approach(*m);
+  CHECK(t.a == 0);
+  CHECK(t.b == 1);
+  CHECK(t.gap_m == Approx(0.1 - 0.05 - 2 * still.radius_m).margin(1e-12));
+  CHECK(t.at_s == Approx(0.0).margin(1e-12));
+  // Standing at (0, 0.05) instead: the circle runs through it a quarter turn in, at t = 0.5 s.
+  spec.tools[0].keyframes = {{0.0, 0.0, 0.05}};
+  m = compile_model(spec);
+  t = closest_tool_approach(*m);
+  CHECK(t.gap_m == Approx(-2 * still.radius_m).margin(1e-9));
+  CHECK(t.at_s == Approx(0.5).margin(0.5 * m->h_s));
+  // One tool: nothing to meet.
+  spec.tools = {circle};
+  CHECK(closest_tool_approach(*compile_model(spec)).a == -1);
+}
