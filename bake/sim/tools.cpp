@@ -138,9 +138,19 @@ void tool_sweeps(const Model& m, const State& st, Scratch::Impl& w) {
 ToolApproach closest_tool_approach(const Model& m) {
   ToolApproach out;
   if (m.tools < 2) return out;
-  // The tools' paths do not depend on the noodles: from the initial state's tools and RNG
-  // (drawn after the placement), the same moves step() makes, substep by substep.
-  State st = initial_state(m);
+  // The tools' paths do not depend on the noodles: from the initial state's tools and RNG, the
+  // same moves step() makes, substep by substep. Only random walks draw from the RNG, after the
+  // placement: without one the noodles need not be placed.
+  bool walks = false;
+  for (const ToolSpec& t : m.spec.tools) walks = walks || t.path == PathKind::kRandomWalk;
+  State st;
+  if (walks) {
+    st = initial_state(m);
+  } else {
+    st.tool = Eigen::Matrix3Xd::Zero(3, m.tools);
+    st.tool_aux = Eigen::Matrix3Xd::Zero(3, m.tools);
+    initial_tools(m, st);
+  }
   const auto substeps = static_cast<std::int64_t>(std::ceil(m.spec.duration_s / m.h_s - 1e-9));
   for (std::int64_t k = 0; k <= substeps; ++k) {
     if (k > 0) move_tools(m, st, static_cast<double>(k) * m.h_s);
