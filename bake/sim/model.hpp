@@ -116,7 +116,8 @@ struct PhaseTimes {
 void set_profiling(Scratch& scratch, bool on);
 PhaseTimes phase_times(Scratch& scratch);
 
-/// Where two tools come closest over the scene's duration, sampled at every substep.
+/// Where two tools come closest over a bake of the scene (every substep of its
+/// round(duration * fps) - 1 frame intervals).
 struct ToolApproach {
   double gap_m = std::numeric_limits<double>::infinity();  ///< m, between the two surfaces (< 0: overlap)
   double at_s = 0.0;  ///< s, when

@@ -66,17 +66,42 @@ void make_shape(const Model& m, Rng& rng, std::vector<Eigen::Vector2d>& pts) {
 
 // True when no two non-adjacent segments of the flat polyline `pts` come closer than
 // `clearance` (segments i and i + 2 of a straight noodle are one segment length apart, so the
-// caller keeps the clearance below that). Segments whose midpoints are farther apart than
-// their half lengths plus the clearance are skipped before the exact test.
-bool clear_of_itself(const std::vector<Eigen::Vector2d>& pts, double clearance) {
+// caller keeps the clearance below that). Only segments whose midpoints share or neighbour a
+// cell of a grid as wide as the longest segment plus the clearance can be that close: the
+// midpoints are sorted by cell (`cells` is scratch), and each segment is tested against those
+// of its 3 x 3 cells, so a long noodle costs about one test per segment, not one per pair.
+bool clear_of_itself(const std::vector<Eigen::Vector2d>& pts, double clearance,
+                     std::vector<std::pair<std::int64_t, std::int32_t>>& cells) {
+  const std::size_t segs = pts.size() < 2 ? 0 : pts.size() - 1;
+  double longest = 0.0;
+  for (std::size_t i = 0; i < segs; ++i) longest = std::max(longest, (pts[i + 1] - pts[i]).norm());
+  const double edge = longest + clearance;
+  if (!(edge > 0.0)) return true;
+  auto mid = [&](std::size_t i) { return Eigen::Vector2d(0.5 * (pts[i] + pts[i + 1])); };
+  auto key = [](std::int64_t cx, std::int64_t cy) { return (cx << 32) ^ (cy & 0xffffffff); };
+  auto coord = [&](double v) { return static_cast<std::int64_t>(std::floor(v / edge)); };
+  cells.clear();
+  for (std::size_t i = 0; i < segs; ++i) {
+    const Eigen::Vector2d c = mid(i);
+    cells.emplace_back(key(coord(c.x()), coord(c.y())), static_cast<std::int32_t>(i));
+  }
+  std::sort(cells.begin(), cells.end());
   auto lift = [](const Eigen::Vector2d& p) { return Eigen::Vector3d(p.x(), p.y(), 0.0); };
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i)
-    for (std::size_t j = i + 2; j + 1 < pts.size(); ++j) {
-      const double reach = 0.5 * ((pts[i + 1] - pts[i]).norm() + (pts[j + 1] - pts[j]).norm()) + clearance;
-      if ((0.5 * (pts[i] + pts[i + 1] - pts[j] - pts[j + 1])).squaredNorm() >= reach * reach) continue;
-      if (closest_points(lift(pts[i]), lift(pts[i + 1]), lift(pts[j]), lift(pts[j + 1])).distance < clearance)
-        return false;
-    }
+  for (std::size_t i = 0; i < segs; ++i) {
+    const Eigen::Vector2d c = mid(i);
+    const std::int64_t cx = coord(c.x()), cy = coord(c.y());
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const std::int64_t k = key(cx + dx, cy + dy);
+        auto it = std::lower_bound(cells.begin(), cells.end(), std::pair<std::int64_t, std::int32_t>(k, 0));
+        for (; it != cells.end() && it->first == k; ++it) {
+          const auto j = static_cast<std::size_t>(it->second);
+          if (j < i + 2) continue;  // each pair once, neighbours never
+          if (closest_points(lift(pts[i]), lift(pts[i + 1]), lift(pts[j]), lift(pts[j + 1])).distance < clearance)
+            return false;
+        }
+      }
+  }
   return true;
 }
 
@@ -136,6 +161,7 @@ State initial_state(const Model& m) {
   grid.occupied.assign(uz(grid.n) * uz(grid.n), 0);
 
   std::vector<Eigen::Vector2d> shape, placed;
+  std::vector<std::pair<std::int64_t, std::int32_t>> self_cells;
   std::vector<int> cells;
   int layer = 0;
   int in_layer = 0;
@@ -156,12 +182,12 @@ State initial_state(const Model& m) {
         // The first noodle of a layer always fits. When the pan is too small for its shape (or
         // the shape loops), a walk that turns back from the rim; failing that (a pan narrower
         // than a few segments), it is pulled inside, shortening the segments that stuck out.
-        const bool fits = inside && clear_of_itself(placed, self_clearance);
+        const bool fits = inside && clear_of_itself(placed, self_clearance, self_cells);
         if (!fits && in_layer > 0) continue;
         if (!fits) {
           bool laid = false;
           for (int tries = 0; tries < kAttemptsPerLayer && !laid; ++tries)
-            laid = confined_shape(m, rng, spread, placed) && clear_of_itself(placed, self_clearance);
+            laid = confined_shape(m, rng, spread, placed) && clear_of_itself(placed, self_clearance, self_cells);
           if (!laid) {
             for (std::size_t k = 0; k < shape.size(); ++k) placed[k] = c + shape[k];
             for (auto& p : placed)

@@ -151,7 +151,9 @@ ToolApproach closest_tool_approach(const Model& m) {
     st.tool_aux = Eigen::Matrix3Xd::Zero(3, m.tools);
     initial_tools(m, st);
   }
-  const auto substeps = static_cast<std::int64_t>(std::ceil(m.spec.duration_s / m.h_s - 1e-9));
+  // Every substep a bake makes: round(duration * fps) frames, the first the initial state.
+  const std::int64_t frames = std::max<std::int64_t>(std::lround(m.spec.duration_s * m.spec.fps), 1);
+  const std::int64_t substeps = (frames - 1) * m.steps_per_frame * m.substeps;
   for (std::int64_t k = 0; k <= substeps; ++k) {
     if (k > 0) move_tools(m, st, static_cast<double>(k) * m.h_s);
     for (int a = 0; a < m.tools; ++a)
