@@ -47,11 +47,19 @@ struct LayerGrid {
   }
 };
 
+// A noodle's segment length (all noodles are alike), m.
+inline double segment_length(const Model& m) { return m.rest_length_m.empty() ? 0.0 : m.rest_length_m[0]; }
+
+// The most an initial shape's heading turns at a joint, rad: the curl spread over the noodle.
+inline double max_turn(const Model& m) {
+  return m.spec.placement.curl * 2.0 * std::sqrt(1.0 / std::max(m.spec.noodles.masses_per_noodle - 1, 1));
+}
+
 // A flat wavy noodle shape centred on its centroid: heading wanders by curl per unit length.
 void make_shape(const Model& m, Rng& rng, std::vector<Eigen::Vector2d>& pts) {
   const int n = m.spec.noodles.masses_per_noodle;
-  const double l0 = m.rest_length_m.empty() ? 0.0 : m.rest_length_m[0];
-  const double turn = m.spec.placement.curl * 2.0 * std::sqrt(1.0 / std::max(n - 1, 1));
+  const double l0 = segment_length(m);
+  const double turn = max_turn(m);
   double heading = rng.uniform(0.0, 2.0 * std::numbers::pi);
   pts.assign(uz(n), Eigen::Vector2d::Zero());
   for (int k = 1; k < n; ++k) {
@@ -111,8 +119,8 @@ bool clear_of_itself(const std::vector<Eigen::Vector2d>& pts, double clearance,
 // no heading does (a disc narrower than a segment).
 bool confined_shape(const Model& m, Rng& rng, double spread, std::vector<Eigen::Vector2d>& pts) {
   const int n = m.spec.noodles.masses_per_noodle;
-  const double l0 = m.rest_length_m.empty() ? 0.0 : m.rest_length_m[0];
-  const double turn = m.spec.placement.curl * 2.0 * std::sqrt(1.0 / std::max(n - 1, 1));
+  const double l0 = segment_length(m);
+  const double turn = max_turn(m);
   const double rad = 0.5 * spread * std::sqrt(rng.uniform());
   const double phi = rng.uniform(0.0, 2.0 * std::numbers::pi);
   double heading = rng.uniform(0.0, 2.0 * std::numbers::pi);
@@ -149,7 +157,7 @@ State initial_state(const Model& m) {
   const double spread = std::clamp(m.spec.placement.radius_fraction, 1e-3, 1.0) * R;
   const double spacing = std::max(m.spec.placement.layer_spacing_m, 1.5 * D);
   const int n = m.spec.noodles.masses_per_noodle;
-  const double l0 = m.rest_length_m.empty() ? 0.0 : m.rest_length_m[0];
+  const double l0 = segment_length(m);
   // What a shape keeps from itself: 1.25 D like two noodles of a layer, unless its segments are
   // too short for that (segments i and i + 2 bend closer than one segment length).
   const double self_clearance = std::min(1.25 * D, 0.9 * l0);
