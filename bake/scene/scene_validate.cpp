@@ -114,7 +114,7 @@ class Checker {
     if (s_.model.tools.size() < 2 || !d_.empty()) return;
     const auto model = sim::compile_model(s_.model);
     const sim::ToolApproach t = sim::closest_tool_approach(*model);
-    const double D = s_.model.contact.distance_m > 0.0 ? s_.model.contact.distance_m : s_.model.noodles.diameter_m;
+    const double D = sim::contact_distance_m(*model);
     if (!(t.gap_m < D)) return;
     const std::string a = "tools[" + std::to_string(t.a) + "]";
     const std::string b = "tools[" + std::to_string(t.b) + "]";

@@ -82,6 +82,7 @@ const std::vector<std::int32_t>& strand_offsets(const Model& model) { return mod
 int mass_count(const Model& model) { return model.masses; }
 int tool_count(const Model& model) { return model.tools; }
 double step_dt_s(const Model& model) { return model.dt_s; }
+double contact_distance_m(const Model& model) { return model.contact_distance_m; }
 int steps_per_frame(const Model& model) { return model.steps_per_frame; }
 
 double stable_dt_estimate_s(const Model& model) {

@@ -32,6 +32,8 @@ const std::vector<std::int32_t>& strand_offsets(const Model& model);  ///< [S+1]
 int mass_count(const Model& model);   ///< P
 int tool_count(const Model& model);   ///< T
 double step_dt_s(const Model& model); ///< seconds one `step` advances
+/// The contact distance D, m: `contact.distance_m`, or the noodle diameter when that is 0.
+double contact_distance_m(const Model& model);
 /// Steps per recorded frame: round(1 / (fps * dt)), at least 1.
 int steps_per_frame(const Model& model);
 /// A step size estimated to be stable for the model's integrator (for blow-up hints), s.

@@ -174,19 +174,26 @@ TEST_CASE("in a dense, deep pile the buffers stop growing once it has landed", "
 }
 
 namespace {
-// Steps `seconds` with the interpenetration count of every step; the worst counts seen.
+// The worst counts seen over a run (step_for).
 struct Worst {
-  int interpenetrations = 0;
+  int interpenetrations = 0;            ///< the most at any step counted
+  int frame_end_interpenetrations = 0;  ///< the most at a frame's last step (what a clip records)
   int contacts = 0;
   Stats last;
 };
-Worst step_for(const Model& m, State& st, double seconds) {
+// Steps `seconds`; counts interpenetrations at every step, or with `every_step` false only at
+// frames' ends (the other steps take StatsDetail::kCheap).
+Worst step_for(const Model& m, State& st, double seconds, bool every_step = true) {
   Scratch scratch(m, 1);
   Worst out;
   const int steps = static_cast<int>(seconds / m.dt_s);
-  for (int k = 0; k < steps; ++k) {
-    step(m, st, scratch, out.last);
+  const int frame = steps_per_frame(m);
+  for (int k = 1; k <= steps; ++k) {
+    const bool frame_end = k % frame == 0;
+    step(m, st, scratch, out.last, every_step || frame_end ? StatsDetail::kAll : StatsDetail::kCheap);
     out.interpenetrations = std::max(out.interpenetrations, static_cast<int>(out.last.interpenetrations));
+    if (frame_end)
+      out.frame_end_interpenetrations = std::max(out.frame_end_interpenetrations, static_cast<int>(out.last.interpenetrations));
     out.contacts = std::max(out.contacts, static_cast<int>(out.last.contacts));
   }
   return out;
@@ -218,23 +225,12 @@ TEST_CASE("a tall stack lands without interpenetrating", "[step][contact]") {
     double top = 0.0;
     for (Eigen::Index i = 0; i < st.x.cols(); ++i) top = std::max(top, st.x(2, i));
     REQUIRE(top > 0.9);
-    const int frame = steps_per_frame(*m);
-    Scratch scratch(*m, 1);
-    Stats stats;
-    int worst_any = 0, worst_frame_end = 0, contacts = 0;
-    const int steps = static_cast<int>(0.8 / m->dt_s);  // the top lands at about 0.45 s
-    for (int k = 1; k <= steps; ++k) {
-      const bool frame_end = k % frame == 0;
-      step(*m, st, scratch, stats, seed == 1 || frame_end ? StatsDetail::kAll : StatsDetail::kCheap);
-      worst_any = std::max(worst_any, static_cast<int>(stats.interpenetrations));
-      if (frame_end) worst_frame_end = std::max(worst_frame_end, static_cast<int>(stats.interpenetrations));
-      contacts = std::max(contacts, static_cast<int>(stats.contacts));
-    }
+    const Worst w = step_for(*m, st, 0.8, seed == 1);  // the top lands at about 0.45 s
     INFO("seed " << seed);
-    if (seed == 1) CHECK(worst_any == 0);
-    CHECK(worst_frame_end == 0);
-    CHECK(contacts > 1000);
-    CHECK(stats.finite);
+    if (seed == 1) CHECK(w.interpenetrations == 0);
+    CHECK(w.frame_end_interpenetrations == 0);
+    CHECK(w.contacts > 1000);
+    CHECK(w.last.finite);
   }
 }
 

@@ -138,9 +138,10 @@ TEST_CASE("tool contacts from the step's candidate segments equal a scan of ever
 
 TEST_CASE("closest_tool_approach finds where two tools come closest", "[tools]") {
   // A circle of 5 cm radius about the pan's centre (from (0.05, 0), 2 s a turn) and a tool
-  // standing at (0.1, 0): their surfaces are 10 - 5 - 0.8 = 4.2 cm apart at t = 0, 2 s, ...
+  // standing at (0.1, 0): their surfaces are 10 - 5 - 0.8 = 4.2 cm apart at t = 0, and (within
+  // 1.5 s, less than a turn) never again.
   ModelSpec spec = test::small_scene(4, 4);
-  spec.duration_s = 3.0;
+  spec.duration_s = 1.5;
   ToolSpec still;
   still.path = PathKind::kKeyframes;
   still.keyframes = {{0.0, 0.1, 0.0}};
