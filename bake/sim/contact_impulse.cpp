@@ -178,11 +178,11 @@ inline double follow_closest(const Model& m, Contact& c, double s, double t, con
   return follow_closest(m, c, s, t, Eigen::Vector3d(d[0], d[1], d[2]), d2);
 }
 
-// Tracked contacts of group g follow the current closest points, all at once
-// (closest_in_batches), at a substep's start.
+// The tracked contacts of group g that are not hot follow the current closest points, all at
+// once (closest_in_batches), at a substep's start.
 void track_closest(const Model& m, const State& st, Scratch::Impl& w, int g) {
   Contact* cs = w.contacts.data();
-  closest_in_batches(w.contact_tracked[uz(g)], w.contact_group[uz(g) + 1],
+  closest_in_batches(w.contact_tracked[uz(g)], w.contact_hot[uz(g)],
                      [&](std::int64_t k, const double*& pa, const double*& pb) {
                        pa = st.x.data() + 3 * cs[k].ia;
                        pb = st.x.data() + 3 * cs[k].ib;
@@ -262,11 +262,15 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
     if (hi == lo + 1) return kContactSlabs + lo;    // boundary between lo and lo + 1
     return 2 * kContactSlabs - 1;                   // wider (rare)
   };
-  // Counting sort by group and kind (each group's tracked contacts after its others, so that
-  // impulse_positions finds their closest points as one run), chunk by chunk (contact_candidates'
-  // chunks hold ascending pair ranges), then the offsets interleave the chunks in order: within
-  // a group and kind the contacts stay in pair order whatever the thread count.
-  auto key = [](const Contact& c) { return 2 * c.group + (c.tracked ? 1 : 0); };
+  // Counting sort by group and kind (each group's tracked contacts after its plain ones, so that
+  // impulse_positions finds their closest points as one run, and its hot ones last, so that
+  // the later passes visit them as one run), chunk by chunk (contact_candidates' chunks hold
+  // ascending pair ranges), then the offsets interleave the chunks in order: within a group and
+  // kind the contacts stay in pair order whatever the thread count.
+  const std::uint8_t* hot = w.hot_mass.data();
+  auto key = [hot](const Contact& c) {
+    return 3 * c.group + ((hot[c.ia] | hot[c.ib]) != 0 ? 2 : c.tracked ? 1 : 0);
+  };
   w.pool.run_chunks(chunks, 1, [&](int, std::int64_t k, std::int64_t, std::int64_t) {
     auto& count = w.chunks[uz(k)].group_count;
     count.fill(0);
@@ -277,9 +281,10 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
     }
   }, min_chunks);
   std::int64_t total = 0;
-  for (int q = 0; q < 2 * kContactGroups; ++q) {
-    if (q % 2 == 0) w.contact_group[uz(q / 2)] = total;
-    else w.contact_tracked[uz(q / 2)] = total;
+  for (int q = 0; q < 3 * kContactGroups; ++q) {
+    if (q % 3 == 0) w.contact_group[uz(q / 3)] = total;
+    else if (q % 3 == 1) w.contact_tracked[uz(q / 3)] = total;
+    else w.contact_hot[uz(q / 3)] = total;
     for (ChunkOut& out : w.chunks) {
       const std::int64_t n = out.group_count[uz(q)];
       out.group_count[uz(q)] = total;
@@ -297,19 +302,23 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
   }, min_chunks);
 }
 
-void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_contact) {
+void impulse_positions(const Model& m, State& st, Scratch::Impl& w, ContactPasses mode) {
   // Passes: two suffice for a pile at rest or stirred. A landing pile (1000 x 40: a 70 cm stack
   // arriving at up to 3.7 m/s) compresses its lower layers by millimetres per substep; measured
   // there, checking every step of the landing: 223 interpenetrating pairs with the second pass
   // over the first pass's active contacts only, 31 with it over every contact, 5 with three
-  // such passes, none with four.
-  const int passes = every_contact ? 4 : 2;
+  // such passes, none with four. A pile at rest with a few fast noodles (flicked by a
+  // chopstick) has its large corrections around them: the hot contacts get what a landing
+  // gets, the rest four passes over their active contacts (kHot).
+  const int passes = mode == ContactPasses::kActive ? 2 : 4;
   const double D = m.contact_distance_m;
   const double deep = -0.25 * D;  // a constraint below this still needs passes
-  // Tracked contacts find their closest points at every visit while the pile moves fast (in the
-  // 1000 x 40 landing, with them found once per pass or once per substep, frames ended with 1
-  // and 3 interpenetrating pairs), else once per substep, a group's together (track_closest).
-  const bool per_visit = every_contact;
+  // Contacts from visit_from(g) on are visited by every later pass, and the tracked ones among
+  // them find their closest points at every visit (in the 1000 x 40 landing, with them found
+  // once per pass or once per substep, frames ended with 1 and 3 interpenetrating pairs); the
+  // other tracked contacts once per substep, a group's together (track_closest).
+  const bool all_hot = mode == ContactPasses::kEvery;
+  auto visit_from = [&](int g) { return all_hot ? w.contact_group[uz(g)] : w.contact_hot[uz(g)]; };
   const double wi = m.inv_mass;
   std::int32_t active = 0;
   // Tool contacts: `first` marks the contacts and the masses the tools hold; later passes only
@@ -358,12 +367,13 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
     a.k = static_cast<std::int32_t>(k);
     ++w.workers[uz(worker)].count;
   };
-  // A pass over every contact of group g (the flags are a byte array of their own: the first
-  // pass reads every contact but writes only the active ones).
-  auto every = [&](int worker, int g, bool first) {
-    for (auto k = w.contact_group[uz(g)]; k < w.contact_group[uz(g) + 1]; ++k) {
+  // A pass over the contacts [b, e) of group g (the flags are a byte array of their own: the
+  // first pass reads every contact but writes only the active ones); the tracked ones from
+  // `follow_from` on follow their closest points.
+  auto every = [&](int worker, int g, std::int64_t b, std::int64_t e, std::int64_t follow_from, bool first) {
+    for (auto k = b; k < e; ++k) {
       Contact& c = w.contacts[uz(k)];
-      const double C = per_visit && c.tracked ? tracked_gap(m, st, c) : contact_gap(m, st, c);
+      const double C = k >= follow_from && c.tracked ? tracked_gap(m, st, c) : contact_gap(m, st, c);
       if (first) w.contact_active[uz(k)] = 0;
       if (C >= 0.0) continue;
       if (!first && C < deep) ++w.workers[uz(worker)].deep;
@@ -375,30 +385,25 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
   for (auto& wb : w.workers) wb.count = 0;
   w.active_count.fill({});
   for_each_group(w, [&](int worker, int g) {
-    if (!per_visit) track_closest(m, st, w, g);  // tracked contacts: this substep's closest points
-    every(worker, g, true);
+    if (!all_hot) track_closest(m, st, w, g);  // tracked contacts: this substep's closest points
+    every(worker, g, w.contact_group[uz(g)], w.contact_group[uz(g) + 1], visit_from(g), true);
   });
   // Later passes: in a pile one pass leaves a noodle squeezed between two others (or a tool)
-  // pushed back in by the second correction (stacks converge slowly under Gauss-Seidel). While
-  // the pile moves fast (`every_contact`) corrections are large and reach contacts the first
-  // pass left inactive, so every contact is visited again; otherwise the active ones suffice.
-  auto later_pass = [&](bool all) {
+  // pushed back in by the second correction (stacks converge slowly under Gauss-Seidel). Where
+  // the pile moves fast corrections are large and reach contacts the first pass left inactive,
+  // so the hot contacts (all, while the pile falls) are visited again; elsewhere the active
+  // ones suffice. `hot` = false (the extra passes): the active contacts only.
+  auto later_pass = [&](bool hot) {
     tools_pass(false);
     for (auto& wb : w.workers) wb.deep = 0;
     for_each_group(w, [&](int worker, int g) {
-      if (all) {
-        every(worker, g, false);
-        // The copies of tracked contacts follow the points and normals this pass moved (the
-        // velocities read the copies).
-        for (ActiveContact* a = active_begin(w, g); a != active_end(w, g); ++a)
-          if (a->c.tracked) a->c = w.contacts[uz(a->k)];
-        return;
-      }
+      const std::int64_t from = visit_from(g);
       std::int64_t n = 0;
       for (ActiveContact* a = active_begin(w, g); a != active_end(w, g); ++a) {
+        if (hot && a->k >= from) continue;  // visited below
         // A contact followed at every visit is kept current in the list (which later passes
-        // over every contact read) and copied for the velocities.
-        const bool follow = per_visit && a->c.tracked;
+        // over the hot contacts read) and copied for the velocities.
+        const bool follow = a->k >= from && a->c.tracked;
         Contact& c = follow ? w.contacts[uz(a->k)] : a->c;
         const double C = follow ? tracked_gap(m, st, c) : contact_gap(m, st, c);
         if (C < 0.0) push(c, C);
@@ -406,13 +411,19 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, bool every_c
         if (follow) a->c = c;
       }
       w.workers[uz(worker)].deep += n;
+      if (!hot) return;
+      every(worker, g, from, w.contact_group[uz(g) + 1], from, false);
+      // The copies of tracked hot contacts follow the points and normals this pass moved (the
+      // velocities read the copies).
+      for (ActiveContact* a = active_begin(w, g); a != active_end(w, g); ++a)
+        if (a->k >= from && a->c.tracked) a->c = w.contacts[uz(a->k)];
     });
     std::int64_t still = 0;
     for (const auto& wb : w.workers) still += wb.deep;
     return still;
   };
   std::int64_t still = 0;
-  for (int pass = 1; pass < passes; ++pass) still = later_pass(every_contact);
+  for (int pass = 1; pass < passes; ++pass) still = later_pass(true);
   // A contact still deeper than a quarter of D in the last pass (a chopstick or the floor
   // squeezing noodles together, or a stack landing hard) gets more passes over the active
   // contacts, up to kExtraPasses, until none is: Gauss-Seidel converges slowly through a

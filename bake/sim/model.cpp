@@ -136,6 +136,8 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   active.reserve(kContactsPerSegment * G + 256);
   contact_active.reserve(kContactsPerSegment * G + 256);
   mass_bin.assign(uz(P), 0);
+  hot_mass.assign(uz(P), 0);
+  hot_strands.reserve(uz(model.strands));
   aabb.resize(G);
   grow.resize(G);
   sphere.resize(G);

@@ -170,8 +170,9 @@ struct ChunkOut {
   std::int32_t worker = 0;
   std::int64_t contacts_begin = 0, contacts_end = 0;  ///< in that worker's `contacts`
   std::int64_t pairs_begin = 0, pairs_end = 0;        ///< in that worker's `pairs`
-  /// Contacts per solve group and kind (index 2 g + tracked), then offsets.
-  std::array<std::int64_t, 2 * kContactGroups> group_count{};
+  /// Contacts per solve group and kind (index 3 g + kind: 0 plain, 1 tracked, 2 hot), then
+  /// offsets.
+  std::array<std::int64_t, 3 * kContactGroups> group_count{};
 };
 
 /// Per-worker outputs, merged in worker order.
@@ -225,7 +226,12 @@ struct Scratch::Impl {
   std::vector<Contact> contacts;       ///< the noodle contacts being solved, by group, each
                                        ///< group in pair order
   std::array<std::int64_t, kContactGroups + 1> contact_group{};  ///< first contact of each group
-  std::array<std::int64_t, kContactGroups> contact_tracked{};    ///< first tracked contact of each (they come last)
+  std::array<std::int64_t, kContactGroups> contact_tracked{};    ///< first tracked contact of each (after its plain ones)
+  std::array<std::int64_t, kContactGroups> contact_hot{};        ///< first hot contact of each (they come last)
+  /// [P] 1: the mass's noodle has a mass moving more than D a step while the pile is not
+  /// falling (step.cpp); contacts touching such a noodle are "hot" (impulse_positions).
+  std::vector<std::uint8_t> hot_mass;
+  std::vector<std::int32_t> hot_strands;  ///< the noodles hot_mass marks, to clear them
   std::vector<ActiveContact> active;   ///< per group, from its first contact's index: the
                                        ///< contacts the position passes of this substep acted
                                        ///< on, in the order they became active

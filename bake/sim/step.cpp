@@ -44,12 +44,32 @@ std::int64_t masses_faster(const State& st, double speed) {
   return n;
 }
 
+// Marks in w.hot_mass the masses of every noodle with a mass faster than `speed` (when `mark`),
+// after clearing the last step's marks.
+void mark_hot_noodles(const Model& m, const State& st, Scratch::Impl& w, double speed, bool mark) {
+  for (const std::int32_t s : w.hot_strands)
+    std::fill(w.hot_mass.begin() + m.strand_offsets[uz(s)], w.hot_mass.begin() + m.strand_offsets[uz(s) + 1], 0);
+  w.hot_strands.clear();
+  if (!mark) return;
+  for (std::int32_t s = 0; s < m.strands; ++s) {
+    const auto b = m.strand_offsets[uz(s)], e = m.strand_offsets[uz(s) + 1];
+    bool fast = false;
+    for (auto i = b; i < e && !fast; ++i) fast = st.v.col(i).squaredNorm() > speed * speed;
+    if (!fast) continue;
+    w.hot_strands.push_back(s);
+    std::fill(w.hot_mass.begin() + b, w.hot_mass.begin() + e, 1);
+  }
+}
+
 // The impulse model treats the pile as falling when more than one mass in this many moves
 // more than D in a step. A few fast masses (a noodle flicked by a chopstick) keep contacts found
-// once per step: theirs are tracked (narrowphase.cpp) and every contact gets four position
-// passes (impulse_positions). Measured against finding contacts every substep for them: fewer
-// interpenetrations on stirred test scenes over six seeds (5 pair-steps against 20) and 3 %
-// faster on 200 x 24; no faster on 1000 x 40, where the four passes cost what the searches saved.
+// once per step: theirs are tracked (narrowphase.cpp) and their noodles' contacts get four
+// position passes (impulse_positions, ContactPasses::kHot). Measured against finding contacts
+// every substep for them: fewer interpenetrations on stirred test scenes over six seeds (5
+// pair-steps against 20) and 3 % faster on 200 x 24. Against four passes over every contact:
+// steps with fast masses cost 1.2x a plain step instead of 2.1x on 1000 x 40 (9 % of its steps
+// at rest have one), and configs/large.yaml has 7 interpenetrating pair-steps in 10 s instead of
+// 17, none at a frame's end instead of 2.
 constexpr std::int64_t kFallingShare = 32;
 
 enum { kBroad, kIntegrate, kTools, kNarrow, kSolve, kPan, kStats };
@@ -68,6 +88,12 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
   const double fast = m.contact_distance_m / m.dt_s;
   const std::int64_t fast_masses = masses_faster(st, fast);
   const bool every_substep = m.substeps > 1 && (thesis ? fast_masses > 0 : fast_masses * kFallingShare > m.masses);
+  // The impulse model's position passes: while the pile falls, over every contact; with a few
+  // fast noodles, over their contacts ("hot", w.hot_mass) and the active ones.
+  const ContactPasses passes = fast_masses == 0 ? ContactPasses::kActive
+                               : every_substep  ? ContactPasses::kEvery
+                                                : ContactPasses::kHot;
+  if (!thesis) mark_hot_noodles(m, st, w, fast, passes == ContactPasses::kHot);
 
   if (thesis) {
     // The thesis's tests [3.4]/[3.5] compare distances at each substep's start and end, so its
@@ -105,8 +131,8 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
     // per step too). The candidate pairs they come from are kept between steps and refreshed
     // only for the segments that moved too far (pair_cache.cpp). While more than
     // 1/kFallingShare of the masses move faster than D per step (a pile falling in) the contacts
-    // are found every substep instead, with no skin; while any does, every contact gets four
-    // position passes.
+    // are found every substep instead, with no skin, and every contact gets four position
+    // passes; while a few do, the contacts of their noodles do.
     const double horizon_s = every_substep ? m.h_s : m.dt_s;
     for (int k = 0; k < m.substeps; ++k) {
       if (k == 0 || every_substep) {
@@ -123,7 +149,7 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
       advance_tools(m, st, w, t_end);
       tool_narrow_phase(m, st, w);     // tools move by script: their contacts every substep
       clock.mark(kTools);
-      impulse_positions(m, st, w, fast_masses > 0);     // non-penetration along the normal
+      impulse_positions(m, st, w, passes);  // non-penetration along the normal
       clock.mark(kSolve);
       pan_contact(m, st, w);
       clock.mark(kPan);

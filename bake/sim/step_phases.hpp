@@ -137,17 +137,26 @@ void tool_narrow_phase(const Model& model, const State& state, Scratch::Impl& w)
 
 // ---- response (contact_impulse.cpp, contact_thesis.cpp), SPEC A4 ----
 /// Impulse model: w.contacts from the workers' contact lists, ordered by solve group (slabs of
-/// the pan along x, then slab boundaries; each group in pair order), w.contact_group.
+/// the pan along x, then slab boundaries; each group in pair order), w.contact_group; within a
+/// group the plain contacts, then the tracked ones, then the hot ones (touching a noodle that
+/// w.hot_mass marks).
 void group_contacts(const Model& model, const State& state, Scratch::Impl& w);
+/// Which noodle contacts the later position passes visit, and how many passes a substep makes.
+enum class ContactPasses {
+  kActive,  ///< nothing moves more than D a step: two passes, the second over the contacts
+            ///< the first acted on
+  kHot,     ///< a few noodles do (w.hot_mass): four passes, the later ones over the active
+            ///< contacts and every hot contact
+  kEvery,   ///< the pile falls: four passes, the later ones over every contact
+};
 /// Impulse model, position part: pushes every contact to distance D along its normal with
 /// barycentric weights (Gauss-Seidel): tool contacts, the noodle contacts group by group (each
-/// group in pair order), then a second pass over the tool contacts and the noodle contacts the
-/// first acted on or, with `every_contact` (some mass moves more than D this step), three more
-/// passes over the tool contacts and every noodle contact; then up to four more over the tool
-/// contacts and the active noodle contacts while one is deeper than D/4. Tracked contacts
-/// (Contact::tracked) follow their segments' current closest points: found at the substep's
-/// start, or with `every_contact` at every visit.
-void impulse_positions(const Model& model, State& state, Scratch::Impl& w, bool every_contact);
+/// group in pair order), then the later passes of `passes` over the tool contacts and the
+/// noodle contacts it names; then up to four more over the tool contacts and the active noodle
+/// contacts while one is deeper than D/4. Tracked contacts (Contact::tracked) follow their
+/// segments' current closest points: found at the substep's start, or at every visit for the
+/// hot ones and, with kEvery, all.
+void impulse_positions(const Model& model, State& state, Scratch::Impl& w, ContactPasses passes);
 /// Impulse model, velocity part: restitution e along the normal and Coulomb friction.
 void impulse_velocities(const Model& model, State& state, Scratch::Impl& w);
 /// Thesis model: approach [3.4] and distance [3.5] tests, averaged-segment exchange [3.6]-[3.8],

@@ -1,6 +1,7 @@
 // SPEC A4: a head-on collision of two segments leaves the relative normal velocity at -e times
 // the incoming one, for the impulse model and for the thesis's [3.7]/[3.8]; contacts keep
-// segments apart, tools push as infinite masses, squeezed stacks are pushed apart.
+// segments apart, tools push as infinite masses, squeezed stacks are pushed apart, a noodle
+// thrown onto a stack gets extra passes.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 
 #include "bake/sim/model_data.hpp"
 #include "bake/sim/segment_distance.hpp"
+#include "bake/sim/step_phases.hpp"
 #include "tests/bake/sim/scenes.hpp"
 
 using namespace np::sim;
@@ -156,4 +158,62 @@ TEST_CASE("impulse model: a squeezed stack gets passes until no contact is deep"
   const auto [closest16, ip16] = squeezed_stack(16, 0.6);
   CHECK(closest16 > 0.5);
   CHECK(ip16 == 0);
+}
+
+TEST_CASE("impulse model: a noodle flicked onto a resting stack gets a landing's passes", "[contact][impulse]") {
+  // 16 one-segment layers resting on the floor (crossing in turn, D apart), 40 noodles lying far
+  // off, and one more thrown down onto the stack at 8 m/s (36 mm a step): too few fast masses
+  // for a falling pile, so only the thrown noodle's contacts are "hot" and get four passes
+  // visiting every one of them. Measured, closest distance between neighbouring layers over
+  // 120 steps: 0.63 D; 0.72 D with four passes over every contact (what every fast mass got
+  // before); 0.26 D with the two passes of a pile at rest.
+  constexpr int kLayers = 16;
+  constexpr int kOthers = 40;
+  ModelSpec spec = test::small_scene(kLayers + kOthers + 1, 2);
+  spec.noodles.length_m = 0.02;
+  auto m = compile_model(spec);
+  State st = initial_state(*m);
+  const double D = m->contact_distance_m;
+  const double r = m->noodle_radius_m;
+  auto lay = [&](int n, const Eigen::Vector3d& c, const Eigen::Vector3d& half) {
+    st.x.col(2 * n) = c - half;
+    st.x.col(2 * n + 1) = c + half;
+  };
+  const Eigen::Vector3d along_x(0.01, 0.0, 0.0), along_y(0.0, 0.01, 0.0);
+  for (int k = 0; k < kLayers; ++k) lay(k, {0.0, 0.0, r + k * D * 1.0001}, k % 2 == 0 ? along_x : along_y);
+  for (int k = 0; k < kOthers; ++k) {
+    const double a = 2.0 * 3.141592653589793 * k / kOthers;
+    lay(kLayers + k, {0.12 * std::cos(a), 0.12 * std::sin(a), r}, {-0.01 * std::sin(a), 0.01 * std::cos(a), 0.0});
+  }
+  const int thrown = kLayers + kOthers;
+  lay(thrown, {0.002, 0.001, r + (kLayers + 0.5) * D}, along_x);
+  st.v.setZero();
+  st.v.col(2 * thrown) = st.v.col(2 * thrown + 1) = Eigen::Vector3d(0.0, 0.0, -8.0);
+  Scratch scratch(*m, 1);
+  auto& w = scratch.impl();
+  Stats stats;
+  step(*m, st, scratch, stats);
+  // The first step: the thrown noodle alone is hot, and its contacts are the groups' last.
+  REQUIRE(w.hot_strands == std::vector<std::int32_t>{thrown});
+  int hot_contacts = 0;
+  for (int g = 0; g < kContactGroups; ++g)
+    for (auto k = w.contact_group[uz(g)]; k < w.contact_group[uz(g) + 1]; ++k) {
+      const Contact& c = w.contacts[uz(k)];
+      const bool touches = c.ia == 2 * thrown || c.ib == 2 * thrown;
+      CHECK(touches == (k >= w.contact_hot[uz(g)]));
+      hot_contacts += touches ? 1 : 0;
+    }
+  CHECK(hot_contacts >= 1);
+  double closest = std::numeric_limits<double>::infinity();
+  for (int k = 1; k < 120; ++k) {
+    step(*m, st, scratch, stats);
+    for (int a = 0; a < kLayers; ++a) {
+      double s = 0.0, t = 0.0, d[3];
+      const int b = a + 1 == kLayers ? thrown : a + 1;
+      closest = std::min(closest, std::sqrt(closest_params(st.x, 2 * a, 2 * b, s, t, d)) / D);
+    }
+  }
+  CHECK(closest > 0.55);
+  CHECK(w.hot_strands.empty());  // at rest again
+  CHECK(stats.finite);
 }

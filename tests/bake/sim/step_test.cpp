@@ -114,11 +114,13 @@ TEST_CASE("step does not grow any buffer after warm-up", "[step][allocation]") {
   const int warm = static_cast<int>(1.0 / m->dt_s);  // the drop and landing
   for (int k = 0; k < warm; ++k) step(*m, st, scratch, stats);
   auto capacities = [&] {
-    // The pair cache swaps its next list with w.pairs: their capacities count together.
-    std::vector<std::size_t> c = {w.pairs.capacity() + w.cache.merged.capacity(), w.stat_pairs.capacity(),
+    // The pair cache's fresh pairs and next list swap with each other and with w.pairs: their
+    // capacities count together.
+    std::vector<std::size_t> c = {w.pairs.capacity() + w.cache.merged.capacity() + w.cache.fresh.capacity(),
+                                  w.stat_pairs.capacity(),
                                   w.oversize_pairs.capacity(), w.grid.entries.capacity(), w.grid.cell_begin.capacity(),
                                   w.grid.oversize.capacity(), w.aabb.capacity(), w.contacts.capacity(), w.active.capacity(),
-                                  w.cache.fresh.capacity(), w.cache.refreshed.capacity(), w.cache.runs.capacity(),
+                                  w.cache.refreshed.capacity(), w.cache.runs.capacity(),
                                   w.chunks.capacity(), w.contact_active.capacity(), w.grid.query.seg.capacity(),
                                   w.grid.query.lo[0].capacity()};
     for (auto& wb : w.workers) {
@@ -148,9 +150,10 @@ TEST_CASE("in a dense, deep pile the buffers stop growing once it has landed", "
   Scratch scratch(*m, 2);
   auto& w = scratch.impl();
   auto capacities = [&] {
-    std::vector<std::size_t> c = {w.pairs.capacity() + w.cache.merged.capacity(), w.stat_pairs.capacity(),
-                                  w.grid.entries.capacity(), w.contacts.capacity(), w.active.capacity(),
-                                  w.cache.fresh.capacity(), w.chunks.capacity(), w.grid.query.seg.capacity()};
+    // The pair cache's fresh pairs and next list swap with each other and with w.pairs.
+    std::vector<std::size_t> c = {w.pairs.capacity() + w.cache.merged.capacity() + w.cache.fresh.capacity(),
+                                  w.stat_pairs.capacity(), w.grid.entries.capacity(), w.contacts.capacity(),
+                                  w.active.capacity(), w.chunks.capacity(), w.grid.query.seg.capacity()};
     for (auto& wb : w.workers) c.push_back(wb.pairs.capacity()), c.push_back(wb.contacts.capacity());
     return c;
   };
