@@ -231,7 +231,8 @@ struct Scratch::Impl {
   /// [P] 1: the mass's noodle has a mass moving more than D a step while the pile is not
   /// falling (step.cpp); contacts touching such a noodle are "hot" (impulse_positions).
   std::vector<std::uint8_t> hot_mass;
-  std::vector<std::int32_t> hot_strands;  ///< the noodles hot_mass marks, to clear them
+  std::vector<std::int32_t> hot_strands;  ///< noodles with a mass faster than D a step (step.cpp);
+                                          ///< hot_mass marks theirs, or none
   std::vector<ActiveContact> active;   ///< per group, from its first contact's index: the
                                        ///< contacts the position passes of this substep acted
                                        ///< on, in the order they became active

@@ -37,28 +37,27 @@ class PhaseClock {
   double last_;
 };
 
-// How many masses move faster than `speed`.
-std::int64_t masses_faster(const State& st, double speed) {
-  std::int64_t n = 0;
-  for (Eigen::Index i = 0; i < st.v.cols(); ++i) n += st.v.col(i).squaredNorm() > speed * speed ? 1 : 0;
-  return n;
-}
-
-// Marks in w.hot_mass the masses of every noodle with a mass faster than `speed` (when `mark`),
-// after clearing the last step's marks.
-void mark_hot_noodles(const Model& m, const State& st, Scratch::Impl& w, double speed, bool mark) {
+// Clears the last step's hot marks (w.hot_mass), lists in w.hot_strands every noodle with a
+// mass faster than `speed`, and returns how many masses are.
+std::int64_t find_fast(const Model& m, const State& st, Scratch::Impl& w, double speed) {
   for (const std::int32_t s : w.hot_strands)
     std::fill(w.hot_mass.begin() + m.strand_offsets[uz(s)], w.hot_mass.begin() + m.strand_offsets[uz(s) + 1], 0);
   w.hot_strands.clear();
-  if (!mark) return;
+  std::int64_t n = 0;
   for (std::int32_t s = 0; s < m.strands; ++s) {
-    const auto b = m.strand_offsets[uz(s)], e = m.strand_offsets[uz(s) + 1];
-    bool fast = false;
-    for (auto i = b; i < e && !fast; ++i) fast = st.v.col(i).squaredNorm() > speed * speed;
-    if (!fast) continue;
-    w.hot_strands.push_back(s);
-    std::fill(w.hot_mass.begin() + b, w.hot_mass.begin() + e, 1);
+    std::int64_t in_strand = 0;
+    for (auto i = m.strand_offsets[uz(s)]; i < m.strand_offsets[uz(s) + 1]; ++i)
+      in_strand += st.v.col(i).squaredNorm() > speed * speed ? 1 : 0;
+    if (in_strand > 0) w.hot_strands.push_back(s);
+    n += in_strand;
   }
+  return n;
+}
+
+// Marks in w.hot_mass the masses of the noodles w.hot_strands lists.
+void mark_hot(const Model& m, Scratch::Impl& w) {
+  for (const std::int32_t s : w.hot_strands)
+    std::fill(w.hot_mass.begin() + m.strand_offsets[uz(s)], w.hot_mass.begin() + m.strand_offsets[uz(s) + 1], 1);
 }
 
 // The impulse model treats the pile as falling when more than one mass in this many moves
@@ -86,14 +85,14 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
   // While the pile falls (for the thesis model: while anything moves more than D in a step),
   // contacts or candidate pairs are found every substep (see each branch).
   const double fast = m.contact_distance_m / m.dt_s;
-  const std::int64_t fast_masses = masses_faster(st, fast);
+  const std::int64_t fast_masses = find_fast(m, st, w, fast);
   const bool every_substep = m.substeps > 1 && (thesis ? fast_masses > 0 : fast_masses * kFallingShare > m.masses);
   // The impulse model's position passes: while the pile falls, over every contact; with a few
   // fast noodles, over their contacts ("hot", w.hot_mass) and the active ones.
   const ContactPasses passes = fast_masses == 0 ? ContactPasses::kActive
                                : every_substep  ? ContactPasses::kEvery
                                                 : ContactPasses::kHot;
-  if (!thesis) mark_hot_noodles(m, st, w, fast, passes == ContactPasses::kHot);
+  if (!thesis && passes == ContactPasses::kHot) mark_hot(m, w);
 
   if (thesis) {
     // The thesis's tests [3.4]/[3.5] compare distances at each substep's start and end, so its
