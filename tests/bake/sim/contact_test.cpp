@@ -166,7 +166,8 @@ TEST_CASE("impulse model: a noodle flicked onto a resting stack gets a landing's
   // for a falling pile, so only the thrown noodle's contacts are "hot" and get four passes
   // visiting every one of them. Measured, closest distance between neighbouring layers over
   // 120 steps: 0.63 D; 0.72 D with four passes over every contact (what every fast mass got
-  // before); 0.26 D with the two passes of a pile at rest.
+  // before); 0.26 D with the two passes of a pile at rest. All three fall in the first step
+  // (over the later 119: 0.85, 0.87 and 0.82 D).
   constexpr int kLayers = 16;
   constexpr int kOthers = 40;
   ModelSpec spec = test::small_scene(kLayers + kOthers + 1, 2);
@@ -192,7 +193,18 @@ TEST_CASE("impulse model: a noodle flicked onto a resting stack gets a landing's
   Scratch scratch(*m, 1);
   auto& w = scratch.impl();
   Stats stats;
+  // The closest distance between neighbouring layers (the thrown noodle the top one), in D.
+  auto closest_layers = [&] {
+    double closest = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < kLayers; ++a) {
+      double s = 0.0, t = 0.0, d[3];
+      const int b = a + 1 == kLayers ? thrown : a + 1;
+      closest = std::min(closest, std::sqrt(closest_params(st.x, 2 * a, 2 * b, s, t, d)) / D);
+    }
+    return closest;
+  };
   step(*m, st, scratch, stats);
+  double closest = closest_layers();  // the impact: the closest of the run falls in this step
   // The first step: the thrown noodle alone is hot, and its contacts are the groups' last.
   REQUIRE(w.hot_strands == std::vector<std::int32_t>{thrown});
   int hot_contacts = 0;
@@ -204,14 +216,9 @@ TEST_CASE("impulse model: a noodle flicked onto a resting stack gets a landing's
       hot_contacts += touches ? 1 : 0;
     }
   CHECK(hot_contacts >= 1);
-  double closest = std::numeric_limits<double>::infinity();
   for (int k = 1; k < 120; ++k) {
     step(*m, st, scratch, stats);
-    for (int a = 0; a < kLayers; ++a) {
-      double s = 0.0, t = 0.0, d[3];
-      const int b = a + 1 == kLayers ? thrown : a + 1;
-      closest = std::min(closest, std::sqrt(closest_params(st.x, 2 * a, 2 * b, s, t, d)) / D);
-    }
+    closest = std::min(closest, closest_layers());
   }
   CHECK(closest > 0.55);
   CHECK(w.hot_strands.empty());  // at rest again
