@@ -113,7 +113,7 @@ class Checker {
   void tools_apart() {
     if (s_.model.tools.size() < 2 || !d_.empty()) return;
     const auto model = sim::compile_model(s_.model);
-    const sim::ToolApproach t = sim::closest_tool_approach(*model);
+    const sim::ToolApproach t = sim::closest_tool_approach(*model, s_.frame_count());
     const double D = sim::contact_distance_m(*model);
     if (!(t.gap_m < D)) return;
     const std::string a = "tools[" + std::to_string(t.a) + "]";

@@ -369,8 +369,9 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, ContactPasse
   };
   // A pass over the contacts [b, e) of group g (the flags are a byte array of their own: the
   // first pass reads every contact but writes only the active ones); the tracked ones from
-  // `follow_from` on follow their closest points.
-  auto every = [&](int worker, int g, std::int64_t b, std::int64_t e, std::int64_t follow_from, bool first) {
+  // visit_from(g) on follow their closest points.
+  auto every = [&](int worker, int g, std::int64_t b, std::int64_t e, bool first) {
+    const std::int64_t follow_from = visit_from(g);
     for (auto k = b; k < e; ++k) {
       Contact& c = w.contacts[uz(k)];
       const double C = k >= follow_from && c.tracked ? tracked_gap(m, st, c) : contact_gap(m, st, c);
@@ -386,7 +387,7 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, ContactPasse
   w.active_count.fill({});
   for_each_group(w, [&](int worker, int g) {
     if (!all_hot) track_closest(m, st, w, g);  // tracked contacts: this substep's closest points
-    every(worker, g, w.contact_group[uz(g)], w.contact_group[uz(g) + 1], visit_from(g), true);
+    every(worker, g, w.contact_group[uz(g)], w.contact_group[uz(g) + 1], true);
   });
   // Later passes: in a pile one pass leaves a noodle squeezed between two others (or a tool)
   // pushed back in by the second correction (stacks converge slowly under Gauss-Seidel). Where
@@ -412,7 +413,7 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, ContactPasse
       }
       w.workers[uz(worker)].deep += n;
       if (!hot) return;
-      every(worker, g, from, w.contact_group[uz(g) + 1], from, false);
+      every(worker, g, from, w.contact_group[uz(g) + 1], false);
       // The copies of tracked hot contacts follow the points and normals this pass moved (the
       // velocities read the copies).
       for (ActiveContact* a = active_begin(w, g); a != active_end(w, g); ++a)

@@ -118,8 +118,8 @@ struct PhaseTimes {
 void set_profiling(Scratch& scratch, bool on);
 PhaseTimes phase_times(Scratch& scratch);
 
-/// Where two tools come closest over a bake of the scene (every substep of its
-/// round(duration * fps) - 1 frame intervals).
+/// Where two tools come closest over a bake of `frames` frames (every substep of its frames - 1
+/// intervals; the caller knows the bake's frame count, bake::Scene::frame_count).
 struct ToolApproach {
   double gap_m = std::numeric_limits<double>::infinity();  ///< m, between the two surfaces (< 0: overlap)
   double at_s = 0.0;  ///< s, when
@@ -127,7 +127,7 @@ struct ToolApproach {
 };
 /// The paths do not depend on the noodles, so this is exactly what `step` will make of them:
 /// noodles caught between two tools closing to a narrow gap can only be crushed.
-ToolApproach closest_tool_approach(const Model& model);
+ToolApproach closest_tool_approach(const Model& model, std::int64_t frames);
 
 /// Centre of gravity of all masses, m.
 Eigen::Vector3d centroid(const State& state);

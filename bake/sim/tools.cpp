@@ -135,7 +135,7 @@ void tool_sweeps(const Model& m, const State& st, Scratch::Impl& w) {
   }
 }
 
-ToolApproach closest_tool_approach(const Model& m) {
+ToolApproach closest_tool_approach(const Model& m, std::int64_t frames) {
   ToolApproach out;
   if (m.tools < 2) return out;
   // The tools' paths do not depend on the noodles: from the initial state's tools and RNG, the
@@ -151,9 +151,8 @@ ToolApproach closest_tool_approach(const Model& m) {
     st.tool_aux = Eigen::Matrix3Xd::Zero(3, m.tools);
     initial_tools(m, st);
   }
-  // Every substep a bake makes: round(duration * fps) frames, the first the initial state.
-  const std::int64_t frames = std::max<std::int64_t>(std::lround(m.spec.duration_s * m.spec.fps), 1);
-  const std::int64_t substeps = (frames - 1) * m.steps_per_frame * m.substeps;
+  // Every substep a bake makes: `frames` frames, the first the initial state.
+  const std::int64_t substeps = std::max<std::int64_t>(frames - 1, 0) * m.steps_per_frame * m.substeps;
   for (std::int64_t k = 0; k <= substeps; ++k) {
     if (k > 0) move_tools(m, st, static_cast<double>(k) * m.h_s);
     for (int a = 0; a < m.tools; ++a)

@@ -1,6 +1,7 @@
 // SPEC A5: scripted tool paths.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <numbers>
 
 #include "bake/sim/step_phases.hpp"
@@ -151,7 +152,8 @@ TEST_CASE("closest_tool_approach finds where two tools come closest", "[tools]")
   circle.period_s = 2.0;
   spec.tools = {still, circle};
   auto m = compile_model(spec);
-  ToolApproach t = closest_tool_approach(*m);
+  const std::int64_t frames = std::lround(spec.duration_s * spec.fps);  // as a bake of the scene
+  ToolApproach t = closest_tool_approach(*m, frames);
   CHECK(t.a == 0);
   CHECK(t.b == 1);
   CHECK(t.gap_m == Approx(0.1 - 0.05 - 2 * still.radius_m).margin(1e-12));
@@ -159,10 +161,10 @@ TEST_CASE("closest_tool_approach finds where two tools come closest", "[tools]")
   // Standing at (0, 0.05) instead: the circle runs through it a quarter turn in, at t = 0.5 s.
   spec.tools[0].keyframes = {{0.0, 0.0, 0.05}};
   m = compile_model(spec);
-  t = closest_tool_approach(*m);
+  t = closest_tool_approach(*m, frames);
   CHECK(t.gap_m == Approx(-2 * still.radius_m).margin(1e-9));
   CHECK(t.at_s == Approx(0.5).margin(0.5 * m->h_s));
   // One tool: nothing to meet.
   spec.tools = {circle};
-  CHECK(closest_tool_approach(*compile_model(spec)).a == -1);
+  CHECK(closest_tool_approach(*compile_model(spec), frames).a == -1);
 }
