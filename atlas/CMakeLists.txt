@@ -14,8 +14,12 @@ target_link_libraries(np_atlas
   PUBLIC yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE np_warnings)
 
-# np_atlas_images: decodes atlas pages into plain buffers (OpenCV stays out of np_atlas).
-add_library(np_atlas_images manifest_images.cpp)
+# np_atlas_images: the OpenCV side both programs share (OpenCV stays out of np_atlas): decodes
+# atlas pages into plain buffers, and picks the codec a video is written with (video_writer.hpp).
+add_library(np_atlas_images
+  manifest_images.cpp
+  video_writer.cpp
+)
 target_link_libraries(np_atlas_images
   PUBLIC np_atlas
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs np_warnings)
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio np_warnings)

@@ -27,7 +27,7 @@ void add_render_command(CLI::App& app, CommonOptions& common, CommandTable& tabl
                   "zlib level of the PNG pages, 0 (fastest) to 9 (smallest; for shipped atlases)")
       ->capture_default_str();
   sub->add_option("--preview", job->preview,
-                  "Also write a preview video (mp4v) here and a contact sheet PNG next to it");
+                  "Also write a preview video here (H.264 where OpenCV can encode it) and a contact sheet PNG next to it");
   add_common_options(*sub, common);
   table[sub] = [job, &common, frame_size, supersample, frame_size_opt, supersample_opt] {
     if (frame_size_opt->count() > 0) job->frame_size_px = *frame_size;

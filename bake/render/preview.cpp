@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <system_error>
+#include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -10,6 +11,7 @@
 
 #include "atlas/diagnostics.hpp"
 #include "atlas/staged_path.hpp"
+#include "atlas/video_writer.hpp"
 
 namespace fs = std::filesystem;
 
@@ -24,15 +26,6 @@ cv::Mat pan_background(int n) {
   cv::circle(bg, c, r, cv::Scalar(58, 60, 64), cv::FILLED, cv::LINE_AA);
   cv::circle(bg, c, r, cv::Scalar(110, 112, 118), std::max(1, n / 128), cv::LINE_AA);
   return bg;
-}
-
-bool open_writer(cv::VideoWriter& w, const fs::path& path, const char* fourcc, double fps, int n) {
-  try {
-    return w.open(path.string(), cv::VideoWriter::fourcc(fourcc[0], fourcc[1], fourcc[2], fourcc[3]), fps,
-                  cv::Size(n, n), true);
-  } catch (const cv::Exception&) {
-    return false;
-  }
 }
 
 }  // namespace
@@ -75,32 +68,44 @@ PreviewResult write_preview(const atlas::LoadedAtlas& a, const fs::path& video, 
   PreviewResult result;
   require_writable_parent(fs::absolute(video));
 
-  // Video: mp4v in the .mp4 asked for; Motion-JPEG .avi if this OpenCV cannot encode mp4v.
+  // Video: the best codec this OpenCV has for the file asked for (H.264 in an .mp4), then
+  // Motion-JPEG in a .avi beside it. A choice that opens but leaves an empty file (an encoder that
+  // fails on the first frame) counts as failed too.
   struct Choice {
-    const char* fourcc;
+    VideoCodec codec;
     fs::path path;
   };
   fs::path avi = video;
   avi.replace_extension(".avi");
-  for (const Choice& choice : {Choice{"mp4v", video}, Choice{"MJPG", avi}}) {
+  std::vector<Choice> choices;
+  for (const VideoCodec& c : video_codecs_for(video)) choices.push_back({c, video});
+  if (avi != video) {
+    for (const VideoCodec& c : video_codecs_for(avi)) choices.push_back({c, avi});
+  }
+  std::vector<VideoCodec> failed;
+  for (const Choice& choice : choices) {
     const std::string ext = choice.path.extension().string();
     StagedPath staged(fs::absolute(choice.path), ".partial" + ext);
     cv::VideoWriter writer;
-    if (!open_writer(writer, staged.temp(), choice.fourcc, m.fps, n)) continue;
+    if (open_video_writer(writer, staged.temp(), {&choice.codec, 1}, m.fps, n, n) < 0) {
+      failed.push_back(choice.codec);
+      continue;
+    }
     for (int f = 0; f < m.frame_count; ++f) writer.write(composite_frame(a, f));
     writer.release();
     std::error_code ec;
-    if (!fs::is_regular_file(staged.temp(), ec) || fs::file_size(staged.temp(), ec) == 0) continue;
+    if (!fs::is_regular_file(staged.temp(), ec) || fs::file_size(staged.temp(), ec) == 0) {
+      failed.push_back(choice.codec);
+      continue;
+    }
     staged.commit();
     result.video = choice.path;
-    result.codec = choice.fourcc;
+    result.codec = choice.codec.fourcc;
+    if (!failed.empty()) result.warning = video_fallback_notice(failed, choice.codec, choice.path);
     break;
   }
   if (result.video.empty()) {
-    result.warning = "warning: no video codec available (tried mp4v and MJPG); only the contact sheet was written";
-  } else if (result.codec != "mp4v") {
-    result.warning = "warning: this OpenCV cannot encode mp4v; wrote Motion-JPEG to " + result.video.string() +
-                     " instead";
+    result.warning = "warning: no video codec available (tried " + describe(failed) + "); only the contact sheet was written";
   }
 
   // Contact sheet: evenly spaced frames, 4 per row, each labelled with its frame index.

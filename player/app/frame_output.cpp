@@ -5,9 +5,12 @@
 #include <opencv2/videoio.hpp>
 
 #include <cstdio>
+#include <span>
+#include <string>
 
 #include "atlas/diagnostics.hpp"
 #include "atlas/staged_path.hpp"
+#include "atlas/video_writer.hpp"
 
 namespace np::app {
 
@@ -22,14 +25,19 @@ FrameOutput::FrameOutput(std::filesystem::path path, int width_px, int height_px
     require_writable_parent(path_);
     // Keep the extension last so OpenCV picks the right container for the staging file.
     temp_ = StagedPath::staging_path_for(path_, ".partial" + path_.extension().string());
-    const int fourcc = path_.extension() == ".avi" ? cv::VideoWriter::fourcc('M', 'J', 'P', 'G')
-                                                   : cv::VideoWriter::fourcc('m', 'p', '4', 'v');
-    video_ = std::make_unique<cv::VideoWriter>(temp_.string(), fourcc, fps, cv::Size(width_px, height_px), true);
-    if (!video_->isOpened()) {
+    const std::span<const VideoCodec> codecs = video_codecs_for(path_);
+    video_ = std::make_unique<cv::VideoWriter>();
+    const int chosen = open_video_writer(*video_, temp_, codecs, fps, width_px, height_px);
+    if (chosen < 0) {
       video_.reset();
-      fail_io(path_.string(), "cannot open a video writer for this file",
+      std::error_code ec;
+      std::filesystem::remove(temp_, ec);
+      fail_io(path_.string(), "cannot open a video writer for this file (tried " + describe(codecs) + ")",
               "write PNGs instead (--out DIR) or choose .mp4/.avi in a writable directory");
     }
+    const auto used = static_cast<std::size_t>(chosen);
+    codec_ = describe(codecs[used]);
+    if (used > 0) notice_ = video_fallback_notice(codecs.first(used), codecs[used], path_, "writing");
     return;
   }
   std::error_code ec;

@@ -1,13 +1,16 @@
 #pragma once
 /// \file frame_output.hpp
 /// Where `--headless --out` puts rendered frames: a directory of PNGs (frame_00000.png, ...) or
-/// one video (a path ending in .mp4/.avi/.mkv, through OpenCV's VideoWriter). A video is written
-/// under a hidden staging name and renamed into place when complete, so an interrupted run never
+/// one video (a path ending in .mp4/.avi/.mkv, through OpenCV's VideoWriter): H.264 in .mp4/.mkv
+/// where this OpenCV can encode it, else MPEG-4 Part 2 with a notice; Motion-JPEG in .avi (the
+/// choice is atlas/video_writer.hpp's, shared with the bake's preview). A video is written under
+/// a hidden staging name and renamed into place when complete, so an interrupted run never
 /// leaves a truncated file under the final name.
 
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace cv {
@@ -19,7 +22,7 @@ namespace np::app {
 class FrameOutput {
  public:
   /// Prepares `path` for `width_px` x `height_px` frames at `fps`. Throws np::UserError (exit 3)
-  /// if it cannot be created.
+  /// if it cannot be created, or if no codec for a video's extension opens.
   FrameOutput(std::filesystem::path path, int width_px, int height_px, double fps);
   ~FrameOutput();
   FrameOutput(const FrameOutput&) = delete;
@@ -32,6 +35,10 @@ class FrameOutput {
   bool is_video() const { return video_ != nullptr; }
   const std::filesystem::path& path() const { return path_; }
   int frames_written() const { return frames_; }
+  /// The video's codec, e.g. "H.264 (avc1)"; "" for a PNG directory.
+  const std::string& codec() const { return codec_; }
+  /// One line ("warning: ...") when the video fell back from the best codec for its extension, else "".
+  const std::string& notice() const { return notice_; }
 
   /// True when `path` names a video file rather than a PNG directory.
   static bool names_video(const std::filesystem::path& path);
@@ -43,6 +50,8 @@ class FrameOutput {
   int height_;
   int frames_ = 0;
   std::unique_ptr<cv::VideoWriter> video_;
+  std::string codec_;
+  std::string notice_;
   bool finished_ = false;
 };
 

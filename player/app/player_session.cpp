@@ -94,6 +94,7 @@ int run_player(const PlayerOptions& options) {
   if (!options.record.empty()) recorder = std::make_unique<input::TraceWriter>(options.record, s.dt_s);
   std::unique_ptr<FrameOutput> output;
   if (!options.out.empty()) output = std::make_unique<FrameOutput>(options.out, width, height, s.app.display.fps);
+  if (output && !output->notice().empty()) std::cerr << "player: " << output->notice() << '\n';
 
   FrameDriver driver(s.model, s.app.mapper);
   StageTimer timer(options.frames > 0 ? static_cast<std::size_t>(options.frames) : 100000);
@@ -220,7 +221,10 @@ int run_player(const PlayerOptions& options) {
   }
   if (output) {
     output->finish();
-    if (!options.quiet) std::cerr << "player: wrote " << output->frames_written() << " frames to " << output->path().string() << '\n';
+    if (!options.quiet) {
+      std::cerr << "player: wrote " << output->frames_written() << " frames"
+                << (output->is_video() ? " of " + output->codec() : std::string()) << " to " << output->path().string() << '\n';
+    }
   }
   if (options.stats) timer.print(std::cout);
   return to_int(ExitCode::kOk);

@@ -8,5 +8,5 @@ np_add_test(np_atlas_tests
   LIBS np_atlas)
 
 np_add_test(np_atlas_images_tests
-  SOURCES manifest_images_test.cpp
-  LIBS np_atlas_images opencv_core opencv_imgcodecs)
+  SOURCES manifest_images_test.cpp video_writer_test.cpp
+  LIBS np_atlas_images opencv_core opencv_imgcodecs opencv_videoio)

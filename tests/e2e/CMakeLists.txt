@@ -10,13 +10,13 @@ add_dependencies(np_e2e_simulate_tests bake)
 # bake render / info / run (render)
 np_add_test(np_e2e_render_tests
   SOURCES render_cli_test.cpp
-  LIBS np_clip np_atlas nlohmann_json::nlohmann_json)
+  LIBS np_clip np_atlas nlohmann_json::nlohmann_json opencv_core opencv_videoio)
 add_dependencies(np_e2e_render_tests bake)
 
 # player (player-app): headless replays on the tests' tiny atlas
 if(TARGET player)
   np_add_test(np_e2e_player_tests
     SOURCES player_cli_test.cpp
-    LIBS np_player_test_fixtures opencv_core opencv_imgcodecs)
+    LIBS np_player_test_fixtures opencv_core opencv_imgcodecs opencv_videoio)
   add_dependencies(np_e2e_player_tests player)
 endif()

@@ -11,6 +11,7 @@
 #include "tests/player/app/tiny_atlas.hpp"
 #include "tests/support/run_command.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/video_probe.hpp"
 
 namespace fs = std::filesystem;
 using np::test::run_command;
@@ -174,6 +175,27 @@ TEST_CASE("headless out FILE.mp4 writes a video and stats prints the stage table
   int entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++entries;
   CHECK(entries == 2);  // atlas/ and shake.mp4
+}
+
+TEST_CASE("headless out FILE.mp4 is H.264 with every frame, and the player says so", "[e2e][player]") {
+  np::test::TempDir dir("player-h264");
+  const fs::path atlas = np::test::write_tiny_atlas(dir / "atlas");
+  const fs::path video = dir / "tilt.mp4";
+  // Not --quiet: the closing line names the codec.
+  const auto r = run_command({player(), "--atlas", atlas.string(), "--input", "replay:" + trace("tilt_left"), "--headless",
+                              "--frames", "24", "--size", "320x240", "--out", video.string()},
+                             240.0);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.err.find("player: wrote 24 frames of H.264 (avc1) to " + video.string()) != std::string::npos);
+  CHECK(r.err.find("warning") == std::string::npos);
+  const auto p = np::test::probe_video(video);
+  REQUIRE(p.opened);
+  CHECK(p.fourcc == "avc1");
+  CHECK(p.frame_count == 24);
+  CHECK(p.frames_decoded == 24);
+  CHECK(p.width_px == 320);
+  CHECK(p.height_px == 240);
 }
 
 TEST_CASE("with no Wii Remote the player keeps running and shows the connect notice", "[e2e][player]") {

@@ -14,6 +14,7 @@
 #include "tests/support/run_command.hpp"
 #include "tests/support/scenes.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/video_probe.hpp"
 
 namespace {
 
@@ -61,8 +62,14 @@ TEST_CASE("bake render writes an atlas, a preview and a contact sheet", "[e2e][r
   CHECK(m.source_clip == "clip.h5");
   CHECK(m.source_sha256.size() == 64);
   CHECK(fs::file_size(dir / "preview-contact-sheet.png") > 1000);
-  const bool video = fs::exists(dir / "preview.mp4") || fs::exists(dir / "preview.avi");
-  CHECK(video);
+  // The preview is H.264 (plays in browsers) with every frame of the clip, and no warning says
+  // it fell back (DESIGN.md, facts checked: this OpenCV encodes H.264).
+  const auto video = np::test::probe_video(dir / "preview.mp4");
+  REQUIRE(video.opened);
+  CHECK(video.fourcc == "avc1");
+  CHECK(video.frame_count == 12);
+  CHECK(video.frames_decoded == 12);
+  CHECK(r.err.find("warning") == std::string::npos);
   // Nothing staged is left: clip, atlas, video, contact sheet (+ the clip's sidecar if any).
   for (const auto& e : fs::directory_iterator(dir.path())) CHECK(e.path().filename().string()[0] != '.');
 }

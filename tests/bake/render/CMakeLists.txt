@@ -5,4 +5,4 @@ np_add_test(np_render_tests
     frame_renderer_test.cpp
     preview_test.cpp
     transitions_test.cpp
-  LIBS np_render np_atlas_images opencv_core opencv_imgcodecs)
+  LIBS np_render np_atlas_images opencv_core opencv_imgcodecs opencv_videoio)

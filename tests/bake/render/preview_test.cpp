@@ -9,6 +9,7 @@
 #include "bake/scene/render_settings.hpp"
 #include "tests/bake/render/clip_fixtures.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/video_probe.hpp"
 
 namespace fs = std::filesystem;
 
@@ -57,9 +58,27 @@ TEST_CASE("write_preview writes a video (or says why not) and a contact sheet", 
     CHECK_FALSE(r.warning.empty());
   } else {
     CHECK(fs::file_size(r.video) > 0);
-    CHECK((r.codec == "mp4v") == r.warning.empty());
+    CHECK((r.codec == "avc1") == r.warning.empty());
   }
   for (const auto& e : fs::directory_iterator(dir.path())) CHECK(e.path().filename().string()[0] != '.');
+}
+
+TEST_CASE("the preview video is H.264 with every frame of the atlas", "[render][preview]") {
+  // Debian 12's OpenCV 4.6 encodes H.264 through FFmpeg (DESIGN.md, facts checked): browsers play it.
+  np::test::TempDir dir("preview");
+  const auto atlas = small_atlas(dir, np::test::make_stirred_clip(6, 6, 17, 10));
+  REQUIRE(atlas.manifest.frame_count == 17);
+  const auto r = np::render::write_preview(atlas, dir / "preview.mp4", 4);
+  CHECK(r.video == dir / "preview.mp4");
+  CHECK(r.codec == "avc1");
+  CHECK(r.warning.empty());
+  const auto p = np::test::probe_video(r.video);
+  REQUIRE(p.opened);
+  CHECK(p.fourcc == "avc1");
+  CHECK(p.frame_count == 17);
+  CHECK(p.frames_decoded == 17);
+  CHECK(p.width_px == 64);
+  CHECK(p.height_px == 64);
 }
 
 TEST_CASE("sha256 matches the standard test vectors", "[render][sha256]") {

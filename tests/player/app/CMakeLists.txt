@@ -10,4 +10,5 @@ np_add_test(np_player_app_tests
   SOURCES
     app_config_test.cpp
     frame_driver_test.cpp
-  LIBS np_player_app np_player_config)
+    frame_output_test.cpp
+  LIBS np_player_app np_player_config opencv_core opencv_videoio)
