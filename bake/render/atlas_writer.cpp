@@ -55,6 +55,23 @@ AtlasLayout plan_layout(int frame_count, int frame_size_px, int max_page_px) {
   return l;
 }
 
+double frame_extent_for(const clip::Clip& clip, int frame_size_px) {
+  double half = 0.0;  // the farthest strand surface from its frame's centroid, along x or y, m
+  for (int f = 0; f < clip.frame_count(); ++f) {
+    const auto c = frame_centroid(clip, f);
+    const float* p = clip.frame_positions(f);
+    for (std::size_t s = 0; s < clip.diameter_m.size(); ++s) {
+      const double r = 0.5 * clip.diameter_m[s];
+      for (int i = clip.strand_offsets[s]; i < clip.strand_offsets[s + 1]; ++i) {
+        half = std::max({half, std::abs(p[3 * i] - c[0]) + r, std::abs(p[3 * i + 1] - c[1]) + r});
+      }
+    }
+  }
+  // 1.5 px of margin a side: supersampled edges never reach the border pixel.
+  const double fit = 2.0 * half / (1.0 - 3.0 / std::max(frame_size_px, 8));
+  return std::max(2.0 * clip.pan_radius_m, fit);
+}
+
 double height_scale_for(const clip::Clip& clip) {
   double top = 0.0;
   for (int s = 0; s < clip.strand_count(); ++s) {
@@ -119,12 +136,12 @@ AtlasRenderer::AtlasRenderer(const clip::Clip& clip, const bake::RenderSettings&
     : clip_(clip),
       options_(o),
       layout_(plan_layout(clip.frame_count(), o.frame_size_px, o.max_page_px)),
-      renderer_(settings, topology_of(clip), o.frame_size_px, o.supersample, 2.0 * clip.pan_radius_m,
+      renderer_(settings, topology_of(clip), o.frame_size_px, o.supersample, frame_extent_for(clip, o.frame_size_px),
                 height_scale_for(clip)) {
   atlas::Manifest& m = manifest_;
   m.frame_width_px = o.frame_size_px;
   m.frame_height_px = o.frame_size_px;
-  m.extent_m = 2.0 * clip.pan_radius_m;
+  m.extent_m = renderer_.extent_m();
   m.height_scale_m = height_scale_for(clip);
   m.fps = clip.fps;
   m.frame_count = clip.frame_count();

@@ -91,6 +91,12 @@ class AtlasRenderer {
   FrameRenderer renderer_;
 };
 
+/// The side (m) of the square every frame of `clip` covers: the pan's diameter, or more where a
+/// frame centred on its pile's centroid (SPEC C3) would otherwise cut a strand at its border, so
+/// every strand of every frame lies inside with at least 1.5 empty pixels (of `frame_size_px`)
+/// to each border. Frames share one extent so the player maps them all alike.
+double frame_extent_for(const clip::Clip& clip, int frame_size_px);
+
 /// Metres per height unit for `clip`: the highest noodle top over the whole clip maps to 65535.
 double height_scale_for(const clip::Clip& clip);
 

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -143,6 +144,72 @@ TEST_CASE("the atlas is identical for 1 and 3 threads", "[render][atlas]") {
     CHECK(a.size() > 100);
     CHECK(a == slurp(dir / "three" / f));
   }
+}
+
+TEST_CASE("a pile off the pan's centre is framed whole: no strand is cut at a frame border", "[render][atlas]") {
+  // A 19 cm noodle across a 20 cm pan and a clump of six short ones near its right rim pull the
+  // centroid to x = 6.4 cm: a pan-diameter frame centred there would cut the long one at -3.6 cm.
+  const double d = 0.004;
+  std::vector<np::test::Strand> strands{{-0.095, 0.0, d / 2, 0.095, 0.0, d / 2, d}};
+  for (int k = 0; k < 6; ++k) strands.push_back({0.06, -0.03 + 0.012 * k, d / 2, 0.09, -0.03 + 0.012 * k, d / 2, d});
+  const auto clip = np::test::make_clip(strands);
+  REQUIRE(clip.centroid[0] == Approx(0.075 * 36 / 42).epsilon(1e-5));
+  auto o = small_options();
+  o.frame_size_px = 256;
+  o.supersample = 4;
+  const np::render::AtlasRenderer r(clip, {}, o);
+  const double extent = r.manifest().extent_m;
+  // Wide enough for the long noodle's far end (15.9 cm + its radius from the centroid) and 1.5 px.
+  CHECK(extent == Approx(2.0 * (0.095 + clip.centroid[0] + d / 2) / (1.0 - 3.0 / 256)).epsilon(1e-6));
+  cv::Mat color(256, 256, CV_8UC4), normal(256, 256, CV_8UC3), height(256, 256, CV_16UC1);
+  np::render::RenderScratch scratch;
+  r.render_frame(0, scratch, {color, normal, height});
+  int border = 0;
+  double covered_px = 0.0;
+  for (int y = 0; y < 256; ++y) {
+    for (int x = 0; x < 256; ++x) {
+      const int a = color.at<cv::Vec4b>(y, x)[3];
+      covered_px += a / 255.0;
+      if ((x == 0 || y == 0 || x == 255 || y == 255) && a > 0) ++border;
+    }
+  }
+  CHECK(border == 0);
+  // All of every noodle is drawn: as many samples as lie within d/2 of a strand's axis (top-down
+  // stadiums), counted here from the strands themselves over the whole 1024 x 1024 sample grid.
+  const int n = 256 * 4;
+  long inside = 0;
+  for (int j = 0; j < n; ++j) {
+    const double y = clip.centroid[1] - ((j + 0.5) / n - 0.5) * extent;
+    for (int i = 0; i < n; ++i) {
+      const double x = clip.centroid[0] + ((i + 0.5) / n - 0.5) * extent;
+      for (const auto& st : strands) {
+        const double cx = std::clamp(x, st.x0, st.x1);
+        if ((x - cx) * (x - cx) + (y - st.y0) * (y - st.y0) <= d * d / 4) {
+          ++inside;
+          break;
+        }
+      }
+    }
+  }
+  CHECK(covered_px * 16 == Approx(static_cast<double>(inside)).margin(16.0));
+  // Every mass lies inside the frame where centroid_uv and extent_m place it.
+  const auto& c = r.manifest().centroid_uv[0];
+  for (int i = 0; i < clip.mass_count(); ++i) {
+    const double col = (0.5 + clip.positions[3 * i] / extent - c[0]) * 256 + 128;
+    const double row = (0.5 - clip.positions[3 * i + 1] / extent - c[1]) * 256 + 128;
+    CHECK(col > 1.5);
+    CHECK(col < 254.5);
+    CHECK(row > 1.5);
+    CHECK(row < 254.5);
+  }
+}
+
+TEST_CASE("a pile whose frames fit the pan's diameter keeps it as the extent", "[render][atlas]") {
+  const auto clip = np::test::make_clip({{-0.05, 0.02, 0.002, 0.05, 0.02, 0.002, 0.004}}, 0.1, 3);
+  CHECK(np::render::frame_extent_for(clip, 64) == 0.2);
+  const np::render::AtlasRenderer r(clip, {}, small_options());
+  CHECK(r.manifest().extent_m == 0.2);
+  CHECK(r.renderer().extent_m() == 0.2);
 }
 
 TEST_CASE("bad render inputs are one-line errors with DESIGN.md exit codes and leave no atlas", "[render][atlas]") {
