@@ -5,9 +5,11 @@ add_library(np_render
   atlas_writer.cpp
   capsule_raster.cpp
   frame_renderer.cpp
+  pile_occlusion.cpp
   preview.cpp
   render_job.cpp
   sha256.cpp
+  strand_shading.cpp
   transitions.cpp
 )
 target_include_directories(np_render PUBLIC ${PROJECT_SOURCE_DIR})

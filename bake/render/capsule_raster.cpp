@@ -12,6 +12,9 @@ void SampleBuffers::resize(int size_px) {
   nx.resize(n);
   ny.resize(n);
   nz.resize(n);
+  tx.resize(n);
+  ty.resize(n);
+  tz.resize(n);
   strand.resize(n);
 }
 
@@ -87,6 +90,11 @@ void draw_capsule(const FrameView& view, const Vec3& p0, const Vec3& p1, double 
   const int j1 = std::min(size - 1, static_cast<int>(std::floor(view.row_of(ylo) - 0.5)));
   const double ax = p1[0] - p0[0];
   const double ay = p1[1] - p0[1];
+  const double az = p1[2] - p0[2];
+  const double len = std::sqrt(ax * ax + ay * ay + az * az);
+  const double inv_len = len > 0.0 ? 1.0 / len : 0.0;  // a lone sphere has no direction
+  const float t[3] = {static_cast<float>(ax * inv_len), static_cast<float>(ay * inv_len),
+                      static_cast<float>(az * inv_len)};
   for (int j = j0; j <= j1; ++j) {
     const double y = view.y_of(j);
     // Conservative x span on this row: the nearest axis point has |y(t) - y| <= r.
@@ -117,6 +125,9 @@ void draw_capsule(const FrameView& view, const Vec3& p0, const Vec3& p1, double 
       buf.nx[k] = static_cast<float>(n[0]);
       buf.ny[k] = static_cast<float>(n[1]);
       buf.nz[k] = static_cast<float>(n[2]);
+      buf.tx[k] = t[0];
+      buf.ty[k] = t[1];
+      buf.tz[k] = t[2];
       buf.strand[k] = strand;
     }
   }

@@ -3,17 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include <opencv2/imgproc.hpp>
+#include "bake/render/pile_occlusion.hpp"
 
 namespace np::render {
 namespace {
 
 constexpr int kLutSize = 4096;
-
-std::array<double, 3> normalized(const std::array<double, 3>& v) {
-  const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  return {v[0] / n, v[1] / n, v[2] / n};
-}
 
 double srgb_encode(double c) {
   c = std::clamp(c, 0.0, 1.0);
@@ -25,12 +20,6 @@ std::uint64_t splitmix64(std::uint64_t x) {
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
   x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
   return x ^ (x >> 31);
-}
-
-/// Odd kernel side covering about `m` metres at `sample_m` per sample (at least 3).
-int kernel_px(double m, double sample_m) {
-  const int k = 2 * static_cast<int>(std::lround(0.5 * m / sample_m)) + 1;
-  return std::max(3, k);
 }
 
 }  // namespace
@@ -49,7 +38,8 @@ FrameRenderer::FrameRenderer(const bake::RenderSettings& settings, StrandTopolog
       frame_size_px_(frame_size_px),
       supersample_(supersample),
       extent_m_(extent_m),
-      height_scale_m_(height_scale_m) {
+      height_scale_m_(height_scale_m),
+      shader_(settings) {
   const std::size_t strands = topology_.diameter_m.size();
   double sum = 0.0;
   for (float d : topology_.diameter_m) sum += d;
@@ -65,8 +55,6 @@ FrameRenderer::FrameRenderer(const bake::RenderSettings& settings, StrandTopolog
                   std::clamp(settings_.noodle_rgb[1] * bright, 0.0, 1.0),
                   std::clamp(settings_.noodle_rgb[2] * bright * (1.0 - tint), 0.0, 1.0)};
   }
-  light_ = normalized(settings_.light_dir);
-  half_ = normalized({light_[0], light_[1], light_[2] + 1.0});
   srgb_lut_.resize(kLutSize);
   for (int i = 0; i < kLutSize; ++i) {
     srgb_lut_[static_cast<std::size_t>(i)] =
@@ -77,9 +65,7 @@ FrameRenderer::FrameRenderer(const bake::RenderSettings& settings, StrandTopolog
 void FrameRenderer::prepare(RenderScratch& s) const {
   const int n = frame_size_px_ * supersample_;
   if (s.samples.size != n) s.samples.resize(n);
-  s.height_ss.create(n, n, CV_32F);
-  s.pile_ss.create(n, n, CV_32F);
-  s.tmp_ss.create(n, n, CV_32F);
+  for (cv::Mat* m : {&s.height_ss, &s.near_ss, &s.wide_ss, &s.sun_ss, &s.tmp_ss}) m->create(n, n, CV_32F);
   s.rgb.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(n) * 3);
 }
 
@@ -113,44 +99,37 @@ void FrameRenderer::occlusion(RenderScratch& s) const {
     const float* z = &s.samples.top_z[static_cast<std::size_t>(j) * static_cast<std::size_t>(n)];
     for (int i = 0; i < n; ++i) h[i] = z[i] == kEmptyZ ? 0.0f : std::max(z[i], 0.0f);
   }
-  // Local pile top: max over about one diameter around, then smoothed over about two, so a strand
-  // darkens gradually towards where another passes over it.
   const double sample_m = extent_m_ / n;
-  const int dk = kernel_px(1.5 * mean_diameter_m_, sample_m);
-  const int bk = kernel_px(2.5 * mean_diameter_m_, sample_m);
-  cv::dilate(s.height_ss, s.tmp_ss, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(dk, dk)));
-  cv::blur(s.tmp_ss, s.pile_ss, cv::Size(bk, bk), cv::Point(-1, -1), cv::BORDER_REPLICATE);
+  const double d = mean_diameter_m_;
+  pile_top(s.height_ss, 1.5 * d, 2.5 * d, sample_m, s.tmp_ss, s.near_ss);
+  pile_top(s.height_ss, 4.0 * d, 8.0 * d, sample_m, s.tmp_ss, s.wide_ss);
+  sun_visibility(s.height_ss, shader_.light(), d, sample_m, s.sun_ss);
 }
 
 void FrameRenderer::shade(RenderScratch& s) const {
   const int n = s.samples.size;
-  const double inv_depth = 1.0 / std::max(mean_diameter_m_, 1e-6);
-  const auto& st = settings_;
+  const double inv_d = 1.0 / std::max(mean_diameter_m_, 1e-6);
+  const SampleBuffers& b = s.samples;
   for (int j = 0; j < n; ++j) {
-    const float* pile = s.pile_ss.ptr<float>(j);
+    const float* near = s.near_ss.ptr<float>(j);
+    const float* wide = s.wide_ss.ptr<float>(j);
     const float* h = s.height_ss.ptr<float>(j);
+    const float* sun = s.sun_ss.ptr<float>(j);
     for (int i = 0; i < n; ++i) {
       const std::size_t k = static_cast<std::size_t>(j) * static_cast<std::size_t>(n) + static_cast<std::size_t>(i);
       float* out = &s.rgb[3 * k];
-      const std::int32_t strand = s.samples.strand[k];
+      const std::int32_t strand = b.strand[k];
       if (strand < 0) {
         out[0] = out[1] = out[2] = 0.0f;
         continue;
       }
-      const double nx = s.samples.nx[k];
-      const double ny = s.samples.ny[k];
-      const double nz = s.samples.nz[k];
-      const double under = std::clamp((pile[i] - h[i]) * inv_depth, 0.0, 1.0);
-      const double ao = 1.0 - st.occlusion * under;
-      const double ndl = std::max(0.0, nx * light_[0] + ny * light_[1] + nz * light_[2]);
-      const double ndh = std::max(0.0, nx * half_[0] + ny * half_[1] + nz * half_[2]);
-      const double spec = ndl > 0.0 ? st.specular * std::pow(ndh, st.shininess) : 0.0;
-      const double lit = (st.ambient + st.diffuse * ndl) * ao;
-      const auto& a = albedo_[static_cast<std::size_t>(strand)];
-      const double spec_ao = spec * ao * ao;  // highlights fade faster than diffuse in the pile
-      out[0] = static_cast<float>(a[0] * lit + spec_ao);
-      out[1] = static_cast<float>(a[1] * lit + spec_ao);
-      out[2] = static_cast<float>(a[2] * lit + spec_ao);
+      SurfacePoint p;
+      p.n = {b.nx[k], b.ny[k], b.nz[k]};
+      p.t = {b.tx[k], b.ty[k], b.tz[k]};
+      p.ao = burial_ao((near[i] - h[i]) * inv_d, (wide[i] - h[i]) * inv_d, settings_.occlusion);
+      p.sun = sun[i];
+      const Rgb c = shader_.shade(p, albedo_[static_cast<std::size_t>(strand)]);
+      for (int ch = 0; ch < 3; ++ch) out[ch] = static_cast<float>(c[static_cast<std::size_t>(ch)]);
     }
   }
 }
@@ -202,7 +181,8 @@ void FrameRenderer::resolve(RenderScratch& s, const FrameTarget& t) const {
         return static_cast<std::uint8_t>(std::lround(std::clamp((c / len + 1.0) * 127.5, 0.0, 255.0)));
       };
       normal[x] = len > 0.0 ? cv::Vec3b(enc(nz), enc(ny), enc(nx)) : cv::Vec3b(255, 128, 128);
-      const double units = std::lround(hsum * inv_samples * inv_scale);
+      // Mean over the covered samples, not the pixel's area: an edge pixel must not sink towards the floor.
+      const double units = std::lround(hsum / covered * inv_scale);
       height[x] = static_cast<std::uint16_t>(std::clamp(units, 0.0, 65535.0));
     }
   }

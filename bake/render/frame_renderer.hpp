@@ -3,12 +3,14 @@
 /// Renders one clip frame into its three atlas layers (colour RGBA8, normal RGB8, height 16-bit):
 ///
 ///   1. rasterise every segment as a capsule into supersampled buffers (capsule_raster.hpp),
-///   2. occlusion: a sample lying below the local pile top (a dilated, blurred height map) is
-///      darkened in proportion to how deep under its neighbours it lies,
-///   3. shade each covered sample in linear light: per-strand albedo x (ambient + Lambert) x
-///      occlusion + white Blinn-Phong specular (glossy cooked pasta), orthographic view from +z,
+///   2. occlusion (pile_occlusion.hpp): how far each sample lies under the local pile top at a
+///      near and a wide scale (burial), and whether the light reaches it (cast shadows),
+///   3. shade each covered sample in linear light (strand_shading.hpp): per-strand albedo x
+///      (sky ambient x burial + Lambert x shadow) + a white anisotropic (Kajiya-Kay) highlight
+///      along the strand, orthographic view from +z,
 ///   4. resolve ss x ss samples into one pixel: alpha = coverage, straight (un-premultiplied)
-///      sRGB colour, renormalised mean normal, area-mean height.
+///      sRGB colour, renormalised mean normal, and the mean height of the covered samples
+///      (straight like the colour: a strand's edge pixel keeps the strand's height).
 ///
 /// The renderer is configured once (`FrameRenderer`, immutable, shared by threads); each thread
 /// owns one `RenderScratch`. Output is bit-identical whatever the thread count.
@@ -21,6 +23,7 @@
 
 #include "bake/render/capsule_raster.hpp"
 #include "bake/render/frame_view.hpp"
+#include "bake/render/strand_shading.hpp"
 #include "bake/scene/render_settings.hpp"
 
 namespace np::render {
@@ -38,7 +41,9 @@ struct FrameTarget {
 struct RenderScratch {
   SampleBuffers samples;  ///< supersampled rasteriser output
   cv::Mat height_ss;      ///< CV_32F, supersampled height above the floor (0 where empty), m
-  cv::Mat pile_ss;        ///< CV_32F, local pile top used for occlusion, m
+  cv::Mat near_ss;        ///< CV_32F, pile top at the near scale (burial), m
+  cv::Mat wide_ss;        ///< CV_32F, pile top at the wide scale (burial), m
+  cv::Mat sun_ss;         ///< CV_32F, visibility of the light, 0..1
   cv::Mat tmp_ss;         ///< CV_32F, filter temporary
   std::vector<float> rgb; ///< [3 x size^2] shaded linear colour per sample
 };
@@ -51,8 +56,9 @@ struct StrandTopology {
 
 class FrameRenderer {
  public:
-  /// `frame_size_px` and `supersample` come from the CLI or `settings`; `extent_m` is the pan
-  /// diameter; `height_scale_m` metres per height unit (see atlas/manifest.hpp).
+  /// `frame_size_px` and `supersample` come from the CLI or `settings`; `extent_m` is the side
+  /// of the square a frame covers (frame_extent_for); `height_scale_m` metres per height unit
+  /// (see atlas/manifest.hpp).
   FrameRenderer(const bake::RenderSettings& settings, StrandTopology topology, int frame_size_px, int supersample,
                 double extent_m, double height_scale_m);
 
@@ -87,8 +93,7 @@ class FrameRenderer {
   double height_scale_m_;
   double mean_diameter_m_ = 0.0;
   std::vector<std::array<double, 3>> albedo_;  ///< [S] linear rgb
-  std::array<double, 3> light_{};              ///< unit vector towards the light
-  std::array<double, 3> half_{};               ///< Blinn-Phong half vector for a +z viewer
+  StrandShader shader_;
   std::vector<std::uint8_t> srgb_lut_;         ///< [kLutSize] linear -> sRGB 8-bit
 };
 

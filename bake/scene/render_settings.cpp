@@ -26,6 +26,7 @@ RenderSettings read_render_settings(yaml::MapReader r) {
   s.diffuse = light.number("diffuse", s.diffuse, Range::between(0.0, 2.0));
   s.specular = light.number("specular", s.specular, Range::between(0.0, 2.0));
   s.shininess = light.number("shininess", s.shininess, Range::positive());
+  s.tube_shininess = light.number("tube_shininess", s.tube_shininess, Range::positive());
   light.finish();
 
   s.occlusion = r.number("occlusion", s.occlusion, Range::unit());

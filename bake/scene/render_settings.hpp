@@ -14,13 +14,15 @@ struct RenderSettings {
   int frame_size_px = 256;  ///< side of one square frame, px (positive, even)
   int supersample = 2;      ///< n x n samples per pixel for antialiasing (1..4)
   std::array<double, 3> noodle_rgb = {0.88, 0.66, 0.30};  ///< base pasta colour, linear 0..1
-  double color_variation = 0.05;                          ///< per-strand +- brightness jitter, 0..0.5
+  double color_variation = 0.08;                          ///< per-strand +- brightness jitter, 0..0.5
   std::array<double, 3> light_dir = {-0.4, -0.5, 1.0};    ///< towards the light (normalised on use)
   double ambient = 0.22;    ///< ambient term, 0..1
   double diffuse = 0.70;    ///< Lambert term, 0..2
-  double specular = 0.60;   ///< Blinn-Phong specular strength, 0..2
-  double shininess = 40.0;  ///< Blinn-Phong exponent, > 0
-  double occlusion = 0.60;  ///< darkening where strands lie under others, 0..1
+  double specular = 0.40;   ///< strength of the strands' highlight, 0..2
+  double shininess = 20.0;  ///< Kajiya-Kay exponent along the strand (higher: the highlight fades
+                            ///< sooner where the strand turns from the light), > 0
+  double tube_shininess = 6.0;   ///< exponent across the tube (higher: a thinner highlight line), > 0
+  double occlusion = 0.60;  ///< darkening where strands lie under others and in gaps, 0..1
 };
 
 /// Reads a `render:` mapping; problems go to the reader's diagnostics. Calls `finish()`.

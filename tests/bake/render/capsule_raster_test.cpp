@@ -93,3 +93,24 @@ TEST_CASE("draw_capsule keeps the top-most surface per sample", "[render][raster
   CHECK(buf.strand[at(10, 10)] == -1);
   CHECK(buf.top_z[at(10, 10)] == np::render::kEmptyZ);
 }
+
+TEST_CASE("draw_capsule gives its samples the segment's direction as their tangent", "[render][raster]") {
+  np::render::SampleBuffers buf;
+  buf.resize(100);
+  buf.clear();
+  const np::render::FrameView view{100, 0.1, 0.0, 0.0};
+  const double r = 0.002;
+  np::render::draw_capsule(view, {-0.03, -0.04, r}, {0.03, 0.04, 3 * r}, r, 0, buf);  // rises along (3, 4, 0.2)
+  np::render::draw_capsule(view, {0.04, 0.04, r}, {0.04, 0.04, r}, r, 1, buf);       // a lone sphere
+  const std::size_t axis = 50 * 100 + 50;
+  REQUIRE(buf.strand[axis] == 0);
+  const double len = std::sqrt(0.06 * 0.06 + 0.08 * 0.08 + 0.004 * 0.004);
+  CHECK(buf.tx[axis] == Approx(0.06 / len).epsilon(1e-6));
+  CHECK(buf.ty[axis] == Approx(0.08 / len).epsilon(1e-6));
+  CHECK(buf.tz[axis] == Approx(0.004 / len).epsilon(1e-6));
+  const std::size_t ball = 10 * 100 + 90;  // x = 0.0405, y = 0.0395
+  REQUIRE(buf.strand[ball] == 1);
+  CHECK(buf.tx[ball] == 0.0f);
+  CHECK(buf.ty[ball] == 0.0f);
+  CHECK(buf.tz[ball] == 0.0f);
+}

@@ -4,6 +4,8 @@
 
 #include "bake/render/atlas_writer.hpp"
 #include "bake/render/frame_renderer.hpp"
+#include "bake/render/pile_occlusion.hpp"
+#include "bake/render/strand_shading.hpp"
 #include "tests/bake/render/clip_fixtures.hpp"
 
 using np::test::make_clip;
@@ -37,6 +39,32 @@ std::array<double, 3> normal_at(const Frame& f, int x, int y) {
 double luma(const Frame& f, int x, int y) {
   const cv::Vec4b c = f.color.at<cv::Vec4b>(y, x);
   return 0.114 * c[0] + 0.587 * c[1] + 0.299 * c[2];
+}
+
+double height_m(const Frame& f, const np::clip::Clip& clip, int x, int y) {
+  return f.height.at<std::uint16_t>(y, x) * np::render::height_scale_for(clip);
+}
+
+/// Pixels where `with` is brighter than `without` by more than half the largest such difference
+/// (the highlight), projected on the image-space unit direction (ux, uy) and its normal: the
+/// extents along and across.
+std::array<double, 2> highlight_extents(const Frame& with, const Frame& without, double ux, double uy) {
+  double peak = 0.0;
+  for (int y = 0; y < with.color.rows; ++y) {
+    for (int x = 0; x < with.color.cols; ++x) peak = std::max(peak, luma(with, x, y) - luma(without, x, y));
+  }
+  double lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
+  for (int y = 0; y < with.color.rows; ++y) {
+    for (int x = 0; x < with.color.cols; ++x) {
+      if (luma(with, x, y) - luma(without, x, y) <= 0.5 * peak) continue;
+      const double p[2] = {x * ux + y * uy, -x * uy + y * ux};
+      for (int k = 0; k < 2; ++k) {
+        lo[k] = std::min(lo[k], p[k]);
+        hi[k] = std::max(hi[k], p[k]);
+      }
+    }
+  }
+  return {hi[0] - lo[0] + 1.0, hi[1] - lo[1] + 1.0};
 }
 
 }  // namespace
@@ -183,4 +211,157 @@ TEST_CASE("the specular highlight makes the strand's lit side brighter than its 
     max_without = std::max(max_without, luma(without, 100, y));
   }
   CHECK(max_with > max_without + 10.0);
+}
+
+TEST_CASE("a strand is lit as a round tube: the brightest sample is on its top, the flanks are darker",
+          "[render][frame][shading]") {
+  // 8 mm noodle along x at 1 mm per pixel: rows 96..103, its axis at row 100.0.
+  const double d = 0.008;
+  const auto clip = make_clip({{-0.05, 0.0, d / 2, 0.05, 0.0, d / 2, d}});
+  for (double specular : {0.0, np::bake::RenderSettings{}.specular}) {
+    np::bake::RenderSettings s;
+    s.specular = specular;
+    const Frame f = render(clip, 200, 4, s);
+    int brightest = -1;
+    for (int y = 96; y <= 103; ++y) {
+      REQUIRE(alpha(f, 100, y) == 1.0);
+      if (brightest < 0 || luma(f, 100, y) > luma(f, 100, brightest)) brightest = y;
+    }
+    INFO("specular " << specular << ": brightest row " << brightest);
+    // Within a quarter diameter of the axis (rows 98..101 centred 1.5 mm or less from it).
+    CHECK(std::abs(brightest + 0.5 - 100.0) <= 2.0);
+    // Both flanks darker: the one facing the light (-y, larger rows) a little, the other much.
+    CHECK(luma(f, 100, 103) < 0.9 * luma(f, 100, brightest));
+    CHECK(luma(f, 100, 96) < 0.6 * luma(f, 100, brightest));
+  }
+}
+
+TEST_CASE("the highlight runs along the strand, and is strongest where the strand lies across the light",
+          "[render][frame][shading]") {
+  const double d = 0.006;
+  np::bake::RenderSettings s;
+  auto off = s;
+  off.specular = 0.0;
+  // A diagonal strand (world direction (1, 1), image direction (1, -1)): the highlight is a line.
+  const auto diag = make_clip({{-0.04, -0.04, d / 2, 0.04, 0.04, d / 2, d}});
+  const auto ext = highlight_extents(render(diag, 200, 4, s), render(diag, 200, 4, off), std::sqrt(0.5), -std::sqrt(0.5));
+  INFO("along " << ext[0] << " px, across " << ext[1] << " px");
+  CHECK(ext[0] > 100.0);  // most of the 113 mm strand
+  CHECK(ext[1] < 4.5);    // less than the 6 px tube (a diagonal line of pixels spans ~2.4 px across)
+  // Kajiya-Kay: the light comes from azimuth (-0.4, -0.5); a strand across it shines, one along
+  // it (T.L = 0.53) keeps 0.85^20 of the cone term.
+  auto peak = [&](const np::clip::Clip& clip) {
+    const Frame a = render(clip, 200, 4, s), b = render(clip, 200, 4, off);
+    double p = 0.0;
+    for (int y = 0; y < 200; ++y) {
+      for (int x = 0; x < 200; ++x) p = std::max(p, luma(a, x, y) - luma(b, x, y));
+    }
+    return p;
+  };
+  const double across = peak(make_clip({{-0.05, 0.04, d / 2, 0.05, -0.04, d / 2, d}}));
+  const double along = peak(make_clip({{-0.04, -0.05, d / 2, 0.04, 0.05, d / 2, d}}));
+  INFO("highlight across the light " << across << ", along it " << along);
+  CHECK(across > 25.0);
+  CHECK(along < 0.4 * across);
+}
+
+TEST_CASE("StrandShader: the Kajiya-Kay cone term follows the tangent, the tube term the normal", "[render][shading]") {
+  np::bake::RenderSettings s;
+  s.light_dir = {0.0, -1.0, 1.0};  // from -y at 45 degrees: H = normalize(0, -1, 1 + sqrt 2)
+  const np::render::StrandShader shader(s);
+  const double hy = -1.0 / std::sqrt(1.0 + (1.0 + std::sqrt(2.0)) * (1.0 + std::sqrt(2.0)));
+  const np::render::Dir3 facing_h{0.0, hy, std::sqrt(1.0 - hy * hy)};
+  // Tangent along x (across the light): the viewer is on the mirror cone, the cone term is 1 and
+  // the tube term peaks where the normal faces H.
+  CHECK(shader.highlight(facing_h, {1.0, 0.0, 0.0}) == Approx(s.specular).epsilon(1e-12));
+  CHECK(shader.highlight({0.0, 0.0, 1.0}, {1.0, 0.0, 0.0}) ==
+        Approx(s.specular * std::pow(facing_h[2], s.tube_shininess)).epsilon(1e-12));
+  // Tangent along y (along the light): sin(T, L) = cos 45 degrees, so the cone term is
+  // 0.7071^shininess at best, whatever the normal.
+  CHECK(shader.highlight({0.0, 0.0, 1.0}, {0.0, 1.0, 0.0}) ==
+        Approx(s.specular * std::pow(std::sqrt(0.5), s.shininess)).epsilon(1e-9));
+  // The tangent's sign does not matter; a flank facing away gets nothing.
+  CHECK(shader.highlight(facing_h, {-1.0, 0.0, 0.0}) == shader.highlight(facing_h, {1.0, 0.0, 0.0}));
+  CHECK(shader.highlight({0.0, 1.0, 0.0}, {1.0, 0.0, 0.0}) == 0.0);
+}
+
+TEST_CASE("strands lying under others and on the floor read darker than the top layer", "[render][frame][occlusion]") {
+  // Five 4 mm strands along x on top (axes 0.8 D up), four on the floor in the gaps between them.
+  const double d = 0.004, r = d / 2;
+  std::vector<Strand> strands;
+  for (int k = -2; k <= 2; ++k) strands.push_back({-0.06, k * 2.2 * d, r + 0.8 * d, 0.06, k * 2.2 * d, r + 0.8 * d, d});
+  for (int k = -2; k <= 1; ++k) strands.push_back({-0.06, (k + 0.5) * 2.2 * d, r, 0.06, (k + 0.5) * 2.2 * d, r, d});
+  const auto clip = make_clip(strands);
+  np::bake::RenderSettings s;
+  s.color_variation = 0.0;  // one albedo: only light and burial differ
+  const Frame f = render(clip, 200, 4, s);
+  double top = 0.0, bottom = 0.0;
+  for (int y = 80; y <= 120; ++y) {
+    if (alpha(f, 100, y) < 1.0) continue;
+    const double h = height_m(f, clip, 100, y);
+    if (h > 1.7 * d) top = std::max(top, luma(f, 100, y));          // near a top strand's crest (1.8 D)
+    if (h > 0.9 * d && h < 1.1 * d) bottom = std::max(bottom, luma(f, 100, y));  // a floor strand's crest
+  }
+  INFO("top layer " << top << ", floor layer " << bottom);
+  REQUIRE(top > 0.0);
+  REQUIRE(bottom > 0.0);
+  CHECK(bottom < 0.85 * top);  // 0.78 measured: 0.59 in linear light
+  s.occlusion = 0.0;
+  const Frame g = render(clip, 200, 4, s);
+  double bottom_lit = 0.0;
+  for (int y = 80; y <= 120; ++y) {
+    const double h = height_m(g, clip, 100, y);
+    if (alpha(g, 100, y) == 1.0 && h > 0.9 * d && h < 1.1 * d) bottom_lit = std::max(bottom_lit, luma(g, 100, y));
+  }
+  CHECK(bottom_lit > bottom + 15.0);  // the burial, not the light, darkens them
+}
+
+TEST_CASE("burial_ao: deeper is darker, and occlusion 0 never darkens", "[render][occlusion]") {
+  CHECK(np::render::burial_ao(0.0, 0.0, 0.6) == 1.0);
+  CHECK(np::render::burial_ao(-1.0, -1.0, 0.6) == 1.0);  // above the pile top: not buried
+  CHECK(np::render::burial_ao(1.0, 0.0, 0.6) == Approx(std::exp(-np::render::kBurialPerD * 0.6)).epsilon(1e-12));
+  CHECK(np::render::burial_ao(2.0, 0.0, 0.6) < 0.1);
+  CHECK(np::render::burial_ao(0.5, 0.0, 0.6) > 0.7);
+  CHECK(np::render::burial_ao(1.0, 1.0, 0.6) < np::render::burial_ao(1.0, 0.0, 0.6));
+  CHECK(np::render::burial_ao(3.0, 3.0, 0.0) == 1.0);
+}
+
+TEST_CASE("sun_visibility: a step casts a shadow as long as its height over the light's slope", "[render][occlusion]") {
+  // 1 mm samples; a 10 mm tall block at columns 40..59 on a 2 mm layer; light from -x at 45
+  // degrees, so the block shades the layer on its +x side for 8 mm less the 0.2 mm start offset.
+  cv::Mat h(20, 100, CV_32F, cv::Scalar(0.002));
+  h(cv::Rect(40, 0, 20, 20)).setTo(0.010);
+  cv::Mat vis;
+  np::render::sun_visibility(h, {-std::sqrt(0.5), 0.0, std::sqrt(0.5)}, 0.002, 0.001, vis);
+  CHECK(vis.at<float>(10, 60) == 0.0f);  // at the foot of the block
+  CHECK(vis.at<float>(10, 64) == 0.0f);  // 5 mm out: blocked by 2.8 mm, penumbra 1.8 mm
+  // 7 mm out: blocked by 0.8 mm, penumbra 0.4 + 7 x 0.28 mm.
+  CHECK(vis.at<float>(10, 66) == Approx(1.0 - 0.8 / (0.4 + 7 * 0.2 / std::sqrt(0.5))).epsilon(1e-4));
+  CHECK(vis.at<float>(10, 68) == 1.0f);  // beyond the shadow's end
+  CHECK(vis.at<float>(10, 50) == 1.0f);  // the block's top
+  CHECK(vis.at<float>(10, 39) == 1.0f);  // the side facing the light
+  cv::Mat flat;
+  np::render::sun_visibility(h, {0.0, 0.0, 1.0}, 0.002, 0.001, flat);  // light from straight above
+  CHECK(cv::countNonZero(flat != 1.0f) == 0);
+}
+
+TEST_CASE("the height page holds the strand's height in partly covered pixels too", "[render][frame][height]") {
+  // Two 4 mm strands; the frame centre (their centroid) is 20.15 mm under the first one, so its
+  // edges fall at rows 77.85 and 81.85: rows 77 and 81 are partly covered.
+  const double d = 0.004;
+  const auto clip = make_clip({{-0.05, 0.0003, d / 2, 0.05, 0.0003, d / 2, d}, {-0.05, -0.04, d / 2, 0.05, -0.04, d / 2, d}});
+  const Frame f = render(clip, 200, 4);
+  int partial = 0;
+  for (int y = 70; y <= 90; ++y) {
+    const double a = alpha(f, 100, y);
+    if (a == 0.0) {
+      CHECK(f.height.at<std::uint16_t>(y, 100) == 0);
+      continue;
+    }
+    if (a < 1.0) ++partial;
+    // The covered samples' mean lies on the tube's upper half: at least the axis height r.
+    INFO("row " << y << " alpha " << a);
+    CHECK(height_m(f, clip, 100, y) >= d / 2 - 1e-6);
+  }
+  CHECK(partial == 2);
 }
