@@ -5,7 +5,7 @@ add_library(np_player_view
   camera.cpp
   egl_context.cpp
   gl_context.cpp
-  heightfield_mesh.cpp
+  food_fields.cpp
   renderer.cpp
   sdl_window_context.cpp
   shader_program.cpp

@@ -2,18 +2,27 @@
 
 #include <epoxy/gl.h>
 
+#include <algorithm>
+
 #include "atlas/diagnostics.hpp"
 
 namespace np::view {
 namespace {
 
-GLuint make_array(GLenum internal_format, int w, int h, int layers) {
+GLuint make_array(GLenum internal_format, int w, int h, int layers, bool mipmapped = false) {
   GLuint tex = 0;
   glGenTextures(1, &tex);
   glBindTexture(GL_TEXTURE_2D_ARRAY, tex);
-  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, static_cast<GLint>(internal_format), w, h, layers, 0, GL_RGBA,
-               GL_UNSIGNED_BYTE, nullptr);
-  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  const GLenum format = internal_format == GL_R16 ? GL_RED : GL_RGBA;
+  const GLenum type = internal_format == GL_R16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE;
+  int levels = 1;
+  for (int s = std::max(w, h); mipmapped && s > 1; s /= 2) ++levels;
+  for (int l = 0; l < levels; ++l) {
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, l, static_cast<GLint>(internal_format), std::max(1, w >> l), std::max(1, h >> l),
+                 layers, 0, format, type, nullptr);
+  }
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, levels - 1);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, mipmapped ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
@@ -44,10 +53,12 @@ AtlasTexture::AtlasTexture(const atlas::LoadedAtlas& atlas) {
   frame_count_ = m.frame_count;
   extent_m_ = m.extent_m;
   color_ = make_array(GL_RGBA8, m.frame_width_px, m.frame_height_px, m.frame_count);
-  normal_ = make_array(GL_RGB8, m.frame_width_px, m.frame_height_px, m.frame_count);
+  height_ = make_array(GL_R16, m.frame_width_px, m.frame_height_px, m.frame_count, true);
+  frame_px_ = m.frame_width_px;
+  height_unit_m_ = 65535.0 * m.height_scale_m;
 
   // Upload each frame straight out of its page: the unpack state selects the frame's rectangle.
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of R16 pages need not be 4-byte aligned
   for (int f = 0; f < m.frame_count; ++f) {
     const atlas::FrameRect r = atlas::frame_rect(m, f);
     const atlas::LayerImages& page = atlas.pages.at(static_cast<std::size_t>(r.page));
@@ -57,21 +68,29 @@ AtlasTexture::AtlasTexture(const atlas::LoadedAtlas& atlas) {
     glBindTexture(GL_TEXTURE_2D_ARRAY, color_);
     glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, f, r.width_px, r.height_px, 1, GL_RGBA, GL_UNSIGNED_BYTE,
                     page.color.data());
-    glBindTexture(GL_TEXTURE_2D_ARRAY, normal_);
-    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, f, r.width_px, r.height_px, 1, GL_RGB, GL_UNSIGNED_BYTE,
-                    page.normal.data());
+    glBindTexture(GL_TEXTURE_2D_ARRAY, height_);
+    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, f, r.width_px, r.height_px, 1, GL_RED, GL_UNSIGNED_SHORT,
+                    page.height.data());
   }
+  glBindTexture(GL_TEXTURE_2D_ARRAY, height_);
+  glGenerateMipmap(GL_TEXTURE_2D_ARRAY);
+  glGenSamplers(1, &mirrored_);
+  glSamplerParameteri(mirrored_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glSamplerParameteri(mirrored_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glSamplerParameteri(mirrored_, GL_TEXTURE_WRAP_S, GL_MIRRORED_REPEAT);
+  glSamplerParameteri(mirrored_, GL_TEXTURE_WRAP_T, GL_MIRRORED_REPEAT);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
   glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   bytes_ = static_cast<std::size_t>(m.frame_width_px) * static_cast<std::size_t>(m.frame_height_px) *
-           static_cast<std::size_t>(m.frame_count) * 7;
+           static_cast<std::size_t>(m.frame_count) * 6;
 }
 
 AtlasTexture::~AtlasTexture() {
-  const GLuint t[2] = {color_, normal_};
+  const GLuint t[2] = {color_, height_};
   glDeleteTextures(2, t);
+  glDeleteSamplers(1, &mirrored_);
 }
 
 }  // namespace np::view

@@ -2,8 +2,11 @@
 /// \file atlas_texture.hpp
 /// The baked noodle animation on the GPU: every frame of every page uploaded once, at start-up,
 /// into two 2-D texture arrays (layer = frame): colour RGBA8 (straight alpha = coverage) and the
-/// normal map RGB8 (+z up). Height pages are not uploaded: the heightfield model supplies the
-/// geometry. Sampling outside a frame returns transparent (clamp to a zero border).
+/// pile height R16 with mipmaps (the view's relief mapping reads its local mean from a coarse
+/// level). Normal pages are not uploaded: the baked colour already carries the strands' shading,
+/// and the view relights it from the heightfield's own normals. Sampling outside a frame returns transparent (clamp to a
+/// zero border); `mirrored_sampler` reads the same textures mirrored instead, for lookups that
+/// must always find strands.
 
 #include "atlas/manifest_images.hpp"
 
@@ -19,7 +22,13 @@ class AtlasTexture {
   AtlasTexture& operator=(const AtlasTexture&) = delete;
 
   unsigned color() const { return color_; }
-  unsigned normal() const { return normal_; }
+  unsigned height() const { return height_; }
+  /// A sampler object that repeats frames mirrored (bind it to a unit with color()).
+  unsigned mirrored_sampler() const { return mirrored_; }
+  /// Metres per unit of a sampled (normalised) height: 65535 x the manifest's height_scale_m.
+  double height_unit_m() const { return height_unit_m_; }
+  /// Frame side in texels.
+  int frame_size_px() const { return frame_px_; }
   int frame_count() const { return frame_count_; }
   /// Side of the square a frame covers on the pan floor, m.
   double extent_m() const { return extent_m_; }
@@ -28,8 +37,11 @@ class AtlasTexture {
 
  private:
   unsigned color_ = 0;
-  unsigned normal_ = 0;
+  unsigned height_ = 0;
+  unsigned mirrored_ = 0;
   int frame_count_ = 0;
+  int frame_px_ = 0;
+  double height_unit_m_ = 0.0;
   double extent_m_ = 0.0;
   std::size_t bytes_ = 0;
 };

@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <numbers>
@@ -15,6 +16,9 @@ namespace np::view {
 namespace {
 
 constexpr int kRimSegments = 128;
+
+// Texture units of the food program.
+enum Unit : int { kColorUnit = 0, kHeightMapUnit, kDeepUnit, kSurfaceUnit, kOffsetsUnit, kLightUnit };
 
 void push_vertex(std::vector<float>& out, const Eigen::Vector3f& p, const Eigen::Vector3f& n) {
   out.insert(out.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
@@ -33,46 +37,87 @@ void bind_solid_layout() {
   glEnableVertexAttribArray(1);
 }
 
+GLuint make_float_texture(GLenum internal_format, int w, int h) {
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  const GLenum format = internal_format == GL_RGBA32F ? GL_RGBA : internal_format == GL_RG32F ? GL_RG : GL_RED;
+  glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal_format), w, h, 0, format, GL_FLOAT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return tex;
+}
+
+Eigen::Vector3f pan_frame(const Eigen::Matrix3f& rot, const Eigen::Vector3f& world) { return rot.transpose() * world; }
+
 }  // namespace
 
+struct Renderer::DrawContext {
+  Camera cam;
+  Eigen::Matrix4f view_proj;
+  Eigen::Matrix3f rot;
+  Eigen::Matrix4f model;
+};
+
+namespace {
+
+// Triangles between two neighbouring rings: advance along whichever ring's next point comes first
+// by angle, so rings of different point counts join without gaps or slivers.
+void zip_rings(std::uint32_t inner0, int inner_n, std::uint32_t outer0, int outer_n, std::vector<std::uint32_t>& out) {
+  int i = 0, j = 0;
+  while (i < inner_n || j < outer_n) {
+    const auto a = inner0 + static_cast<std::uint32_t>(i % inner_n);
+    const auto b = outer0 + static_cast<std::uint32_t>(j % outer_n);
+    const bool step_inner = j >= outer_n || (i < inner_n && (i + 1) * outer_n < (j + 1) * inner_n);
+    if (step_inner) {
+      out.insert(out.end(), {a, b, inner0 + static_cast<std::uint32_t>((i + 1) % inner_n)});
+      ++i;
+    } else {
+      out.insert(out.end(), {a, b, outer0 + static_cast<std::uint32_t>((j + 1) % outer_n)});
+      ++j;
+    }
+  }
+}
+
+}  // namespace
+
+int disc_ring_points(int ring) { return std::max(6, static_cast<int>(std::ceil(2.0 * std::numbers::pi * ring))); }
+
+DiscMesh make_disc_mesh(double radius_m, int rings) {
+  DiscMesh m;
+  m.xy = {0.0f, 0.0f};
+  std::uint32_t first = 1;
+  for (int k = 1; k <= rings; ++k) {
+    const int n = disc_ring_points(k);
+    const double r = radius_m * k / rings;
+    for (int s = 0; s < n; ++s) {
+      const double a = 2.0 * std::numbers::pi * s / n;
+      m.xy.push_back(static_cast<float>(r * std::cos(a)));
+      m.xy.push_back(static_cast<float>(r * std::sin(a)));
+    }
+    if (k == 1) {
+      for (int s = 0; s < n; ++s) m.indices.insert(m.indices.end(), {0u, 1u + s, 1u + (s + 1) % n});
+    } else {
+      const int inner_n = disc_ring_points(k - 1);
+      zip_rings(first - inner_n, inner_n, first, n, m.indices);
+    }
+    first += static_cast<std::uint32_t>(n);
+  }
+  return m;
+}
+
 Renderer::Renderer(const food::Model& model, const AtlasTexture* atlas, RenderSettings settings)
-    : model_(model), atlas_(atlas), settings_(settings), mesh_(model) {
+    : model_(model), atlas_(atlas), settings_(settings), fields_(model) {
   food_shader_ = std::make_unique<ShaderProgram>(shaders::kFoodVertex, shaders::kFoodFragment, "food");
   solid_shader_ = std::make_unique<ShaderProgram>(shaders::kSolidVertex, shaders::kSolidFragment, "solid");
-  point_shader_ = std::make_unique<ShaderProgram>(shaders::kPointVertex, shaders::kPointFragment, "points");
+  piece_shader_ = std::make_unique<ShaderProgram>(shaders::kPieceVertex, shaders::kPieceFragment, "pieces");
   overlay_shader_ = std::make_unique<ShaderProgram>(shaders::kOverlayVertex, shaders::kOverlayFragment, "overlay");
-
-  // Food: dynamic vertices, static indices.
-  glGenVertexArrays(1, &food_vao_);
-  glGenBuffers(1, &food_vbo_);
-  glGenBuffers(1, &food_ibo_);
-  glBindVertexArray(food_vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, food_vbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh_.vertices().size() * sizeof(FoodVertex)), nullptr, GL_DYNAMIC_DRAW);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, food_ibo_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh_.indices().size() * sizeof(std::uint32_t)),
-               mesh_.indices().data(), GL_STATIC_DRAW);
-  const auto stride = static_cast<GLsizei>(sizeof(FoodVertex));
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(FoodVertex, position_m)));
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(FoodVertex, normal)));
-  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(FoodVertex, uv)));
-  glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(FoodVertex, height_m)));
-  for (GLuint i = 0; i < 4; ++i) glEnableVertexAttribArray(i);
-
-  build_static_geometry(model.config.pan.radius_m, model.config.pan.wall_height_m);
-
-  // Particles: both kinds in one buffer, sized for every particle the model can show.
-  point_capacity_ = static_cast<std::size_t>(std::max(0, model.config.spill.existence_particles)) +
-                    static_cast<std::size_t>(std::max(0, model.config.spill.max_free_particles));
-  points_.reserve(3 * point_capacity_);
-  glGenVertexArrays(1, &point_vao_);
-  glGenBuffers(1, &point_vbo_);
-  glBindVertexArray(point_vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, point_vbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(std::max<std::size_t>(1, point_capacity_) * 3 * sizeof(float)), nullptr,
-               GL_DYNAMIC_DRAW);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
-  glEnableVertexAttribArray(0);
+  build_food_mesh(model.config.pan.radius_m);
+  build_food_textures();
+  build_pan_geometry(model.config.pan.radius_m, model.config.pan.wall_height_m);
+  build_pieces();
 
   // Spatula: one blade, two faces.
   glGenVertexArrays(1, &spatula_vao_);
@@ -87,29 +132,50 @@ Renderer::Renderer(const food::Model& model, const AtlasTexture* atlas, RenderSe
 }
 
 Renderer::~Renderer() {
-  const GLuint vaos[] = {food_vao_, pan_vao_, point_vao_, spatula_vao_, overlay_vao_};
-  const GLuint bufs[] = {food_vbo_, food_ibo_, pan_vbo_, point_vbo_, spatula_vbo_};
+  const GLuint vaos[] = {food_vao_, pan_vao_, piece_vao_, spatula_vao_, overlay_vao_};
+  const GLuint bufs[] = {food_vbo_, food_ibo_, pan_vbo_, piece_vbo_, spatula_vbo_};
+  const GLuint texs[] = {heights_tex_, offsets_tex_, light_tex_};
   glDeleteVertexArrays(5, vaos);
   glDeleteBuffers(5, bufs);
+  glDeleteTextures(3, texs);
   if (overlay_tex_ != 0) glDeleteTextures(1, &overlay_tex_);
 }
 
-void Renderer::build_static_geometry(double radius_m, double wall_height_m) {
+void Renderer::build_food_mesh(double radius_m) {
+  // Rings 3.4 mm apart on the thesis's pan (~7,400 points): finer than its grid, so the outline
+  // is smooth, and no finer on fine grids, where llvmpipe's per-vertex and per-triangle costs
+  // dominated the frame (96 rings: 29 k points, 4x the frame time) while the B-spline already
+  // smooths away detail at that scale.
+  const int rings = 48;
+  const DiscMesh disc = make_disc_mesh(radius_m, rings);
+  food_indices_ = static_cast<int>(disc.indices.size());
+  glGenVertexArrays(1, &food_vao_);
+  glGenBuffers(1, &food_vbo_);
+  glGenBuffers(1, &food_ibo_);
+  glBindVertexArray(food_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, food_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(disc.xy.size() * sizeof(float)), disc.xy.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, food_ibo_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(disc.indices.size() * sizeof(std::uint32_t)),
+               disc.indices.data(), GL_STATIC_DRAW);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(0);
+}
+
+void Renderer::build_food_textures() {
+  heights_tex_ = make_float_texture(GL_RGBA32F, fields_.nx(), fields_.ny());
+  offsets_tex_ = make_float_texture(GL_RG32F, fields_.nx() - 1, fields_.ny() - 1);
+  light_tex_ = make_float_texture(GL_R32F, FoodFields::kLightTexels, FoodFields::kLightTexels);
+}
+
+void Renderer::build_pan_geometry(double radius_m, double wall_height_m) {
   std::vector<float> v;
   const auto r = static_cast<float>(radius_m);
   const auto h = static_cast<float>(wall_height_m);
   const float t = 0.006f;  // wall thickness
   const float floor_z = -0.0005f;
   const Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
-  for (int s = 0; s < kRimSegments; ++s) {  // floor disc, a little below z = 0
-    const float a0 = 2.0f * std::numbers::pi_v<float> * static_cast<float>(s) / kRimSegments;
-    const float a1 = 2.0f * std::numbers::pi_v<float> * static_cast<float>(s + 1) / kRimSegments;
-    push_vertex(v, {0.0f, 0.0f, floor_z}, up);
-    push_vertex(v, {r * std::cos(a0), r * std::sin(a0), floor_z}, up);
-    push_vertex(v, {r * std::cos(a1), r * std::sin(a1), floor_z}, up);
-  }
-  floor_vertices_ = static_cast<int>(v.size() / 6);
-  for (int s = 0; s < kRimSegments; ++s) {  // inner wall, outer wall, rim
+  for (int s = 0; s < kRimSegments; ++s) {  // inner wall, outer wall, rim (the food mesh is the floor)
     const float a0 = 2.0f * std::numbers::pi_v<float> * static_cast<float>(s) / kRimSegments;
     const float a1 = 2.0f * std::numbers::pi_v<float> * static_cast<float>(s + 1) / kRimSegments;
     const float am = 0.5f * (a0 + a1);
@@ -122,7 +188,7 @@ void Renderer::build_static_geometry(double radius_m, double wall_height_m) {
     push_quad(v, (r + t) * d1 + z0, (r + t) * d0 + z0, (r + t) * d0 + zh, (r + t) * d1 + zh, dm);
     push_quad(v, r * d0 + zh, r * d1 + zh, (r + t) * d1 + zh, (r + t) * d0 + zh, up);
   }
-  wall_vertices_ = static_cast<int>(v.size() / 6) - floor_vertices_;
+  wall_vertices_ = static_cast<int>(v.size() / 6);
   glGenVertexArrays(1, &pan_vao_);
   glGenBuffers(1, &pan_vbo_);
   glBindVertexArray(pan_vao_);
@@ -131,14 +197,32 @@ void Renderer::build_static_geometry(double radius_m, double wall_height_m) {
   bind_solid_layout();
 }
 
+void Renderer::build_pieces() {
+  // Both kinds of particle in one buffer, sized for every particle the model can show.
+  point_capacity_ = static_cast<std::size_t>(std::max(0, model_.config.spill.existence_particles)) +
+                    static_cast<std::size_t>(std::max(0, model_.config.spill.max_free_particles));
+  points_.reserve(3 * point_capacity_);
+  glGenVertexArrays(1, &piece_vao_);
+  glGenBuffers(1, &piece_vbo_);
+  glBindVertexArray(piece_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, piece_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(std::max<std::size_t>(1, point_capacity_) * 3 * sizeof(float)),
+               nullptr, GL_DYNAMIC_DRAW);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(0);
+  glVertexAttribDivisor(0, 1);
+}
+
 void Renderer::prepare(const FrameView& frame) {
-  mesh_.update(*frame.model, *frame.state, atlas_ != nullptr ? atlas_->extent_m() : 2.0 * model_.config.pan.radius_m);
+  const Eigen::Matrix3f rot = frame.orientation.toRotationMatrix().cast<float>();
+  fields_.update(*frame.model, *frame.state, pan_frame(rot, settings_.light_dir.normalized()));
   points_.clear();
   const food::State& s = *frame.state;
   const auto visible = std::min<std::size_t>(static_cast<std::size_t>(std::max(0, s.existence_visible)), s.existence_m.size());
   for (std::size_t i = 0; i < visible && points_.size() + 3 <= points_.capacity(); ++i) {
     points_.insert(points_.end(), {s.existence_m[i].x(), s.existence_m[i].y(), s.existence_m[i].z()});
   }
+  existence_shown_ = static_cast<int>(points_.size() / 3);
   for (const food::FreeParticle& p : s.free_particles) {
     if (points_.size() + 3 > points_.capacity()) break;
     points_.insert(points_.end(), {p.position_m.x(), p.position_m.y(), p.position_m.z()});
@@ -146,97 +230,143 @@ void Renderer::prepare(const FrameView& frame) {
 }
 
 void Renderer::draw(const FrameView& frame, unsigned framebuffer, int width_px, int height_px) {
-  const Camera cam = Camera::make(settings_.camera, width_px, height_px);
-  const Eigen::Matrix4f view_proj = cam.projection * cam.view;
-  const Eigen::Matrix3f rot = frame.orientation.toRotationMatrix().cast<float>();
-  Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
-  model.block<3, 3>(0, 0) = rot;
+  DrawContext c{Camera::make(settings_.camera, width_px, height_px), {}, frame.orientation.toRotationMatrix().cast<float>(),
+                Eigen::Matrix4f::Identity()};
+  c.view_proj = c.cam.projection * c.cam.view;
+  c.model.block<3, 3>(0, 0) = c.rot;
 
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(0, 0, width_px, height_px);
-  glClearColor(settings_.background.x(), settings_.background.y(), settings_.background.z(), 1.0f);
+  const Eigen::Vector3f bg = mask_mode_ ? Eigen::Vector3f::Zero() : settings_.background;
+  glClearColor(bg.x(), bg.y(), bg.z(), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
 
-  const auto common = [&](ShaderProgram& p) {
-    p.use();
-    p.set("u_model", model);
-    p.set("u_view_proj", view_proj);
-    p.set("u_normal_matrix", rot);
-    p.set("u_light_dir", settings_.light_dir);
-    p.set("u_eye", cam.eye_m);
-  };
-
-  common(*solid_shader_);  // pan floor and wall
+  draw_food(frame, c);  // first: the food covers most of the pan, so the wall behind it is not shaded
+  use_common(*solid_shader_, c);
   glBindVertexArray(pan_vao_);
-  solid_shader_->set("u_albedo", settings_.pan_floor);
-  glDrawArrays(GL_TRIANGLES, 0, floor_vertices_);
   solid_shader_->set("u_albedo", settings_.pan_wall);
-  glDrawArrays(GL_TRIANGLES, floor_vertices_, wall_vertices_);
-
-  common(*food_shader_);  // food heightfield
-  food_shader_->set("u_base", settings_.food_base);
-  food_shader_->set("u_floor", settings_.pan_floor);
-  food_shader_->set("u_pan_x", Eigen::Vector3f(rot.col(0)));
-  food_shader_->set("u_coverage", Eigen::Vector2f(settings_.coverage_min_m, settings_.coverage_full_m));
-  const bool has_atlas = atlas_ != nullptr && atlas_->frame_count() > 0;
-  food_shader_->set("u_has_atlas", has_atlas ? 1 : 0);
-  if (has_atlas) {
-    const int last = atlas_->frame_count() - 1;
-    const double f = std::clamp(frame.clock_frame, 0.0, static_cast<double>(last));
-    const int f0 = static_cast<int>(std::floor(f));
-    food_shader_->set("u_layer0", static_cast<float>(f0));
-    food_shader_->set("u_layer1", static_cast<float>(std::min(f0 + 1, last)));
-    food_shader_->set("u_blend", static_cast<float>(f - f0));
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D_ARRAY, atlas_->color());
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D_ARRAY, atlas_->normal());
-    food_shader_->set("u_color", 0);
-    food_shader_->set("u_normal_map", 1);
-  }
-  glBindVertexArray(food_vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, food_vbo_);
-  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(mesh_.vertices().size() * sizeof(FoodVertex)),
-                  mesh_.vertices().data());
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh_.indices().size()), GL_UNSIGNED_INT, nullptr);
-
-  if (!points_.empty()) {  // existence-probability and free-fall particles
-    point_shader_->use();
-    point_shader_->set("u_model", model);
-    point_shader_->set("u_view", cam.view);
-    point_shader_->set("u_proj", cam.projection);
-    point_shader_->set("u_size_px_at_1m", settings_.particle_size_m * cam.projection(1, 1) * 0.5f * static_cast<float>(height_px));
-    point_shader_->set("u_albedo", settings_.particle);
-    glEnable(GL_PROGRAM_POINT_SIZE);
-    glBindVertexArray(point_vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, point_vbo_);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(points_.size() * sizeof(float)), points_.data());
-    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(points_.size() / 3));
-  }
-
-  if (frame.spatula.active) {  // the blade
-    const auto c = food::spatula_corners(*frame.model, frame.spatula);
-    std::array<Eigen::Vector3f, 4> p;
-    for (std::size_t i = 0; i < 4; ++i) p[i] = c[i].cast<float>();
-    const Eigen::Vector3f n = (p[1] - p[0]).cross(p[3] - p[0]).normalized();
-    std::array<float, 36> v{};
-    std::size_t k = 0;
-    for (const Eigen::Vector3f* q : {&p[0], &p[1], &p[2], &p[0], &p[2], &p[3]}) {
-      for (const float f : {q->x(), q->y(), q->z(), n.x(), n.y(), n.z()}) v[k++] = f;
-    }
-    common(*solid_shader_);
-    solid_shader_->set("u_albedo", settings_.spatula);
-    glBindVertexArray(spatula_vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, spatula_vbo_);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data());
-    glDrawArrays(GL_TRIANGLES, 0, 6);
-  }
-
-  if (!notice_.empty()) draw_overlay(width_px, height_px);
+  glDrawArrays(GL_TRIANGLES, 0, wall_vertices_);
+  if (!points_.empty()) draw_pieces(c);
+  if (frame.spatula.active) draw_spatula(frame, c);
+  if (!notice_.empty() && !mask_mode_) draw_overlay(width_px, height_px);
   glBindVertexArray(0);
+}
+
+void Renderer::use_common(ShaderProgram& p, const DrawContext& c) const {
+  p.use();
+  p.set("u_model", c.model);
+  p.set("u_view_proj", c.view_proj);
+  p.set("u_normal_matrix", c.rot);
+  p.set("u_light_dir", settings_.light_dir);
+  p.set("u_eye", c.cam.eye_m);
+  p.set("u_debug", mask_mode_ ? 1 : 0);
+}
+
+void Renderer::draw_food(const FrameView& frame, const DrawContext& c) {
+  ShaderProgram& p = *food_shader_;
+  use_common(p, c);
+  const double extent = atlas_ != nullptr ? atlas_->extent_m() : 2.0 * model_.config.pan.radius_m;
+  p.set("u_extent", static_cast<float>(extent));
+  p.set("u_anim_offset", Eigen::Vector2f(food::animation_offset_m(*frame.model, *frame.state).cast<float>()));
+  p.set("u_grid_origin", Eigen::Vector2f(model_.grid_origin_m.cast<float>()));
+  p.set("u_grid_h", static_cast<float>(model_.cell_size_m));
+  p.set("u_eye_pan", pan_frame(c.rot, c.cam.eye_m));
+  p.set("u_light_pan", pan_frame(c.rot, settings_.light_dir.normalized()));
+  p.set("u_base", settings_.food_base);
+  p.set("u_floor", settings_.pan_floor);
+  p.set("u_gap", settings_.gap);
+  p.set("u_deep_shade", settings_.deep_shade);
+  p.set("u_relief_m", settings_.relief_m);
+  p.set("u_relight_ambient", 0.35f);
+  p.set("u_coverage", Eigen::Vector2f(settings_.coverage_min_m, settings_.coverage_full_m));
+  glActiveTexture(GL_TEXTURE0 + kSurfaceUnit);
+  glBindTexture(GL_TEXTURE_2D, heights_tex_);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, fields_.nx(), fields_.ny(), GL_RGBA, GL_FLOAT, fields_.surface().data());
+  glActiveTexture(GL_TEXTURE0 + kOffsetsUnit);
+  glBindTexture(GL_TEXTURE_2D, offsets_tex_);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, fields_.nx() - 1, fields_.ny() - 1, GL_RG, GL_FLOAT, fields_.offsets().data());
+  glActiveTexture(GL_TEXTURE0 + kLightUnit);
+  glBindTexture(GL_TEXTURE_2D, light_tex_);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, FoodFields::kLightTexels, FoodFields::kLightTexels, GL_RED, GL_FLOAT, fields_.light().data());
+  p.set("u_surface", static_cast<int>(kSurfaceUnit));
+  p.set("u_offsets", static_cast<int>(kOffsetsUnit));
+  p.set("u_light", static_cast<int>(kLightUnit));
+  p.set("u_light_side", static_cast<float>(model_.cell_size_m * (fields_.nx() - 1)));
+  bind_atlas(frame);
+  glBindVertexArray(food_vao_);
+  glDrawElements(GL_TRIANGLES, food_indices_, GL_UNSIGNED_INT, nullptr);
+  glBindSampler(kDeepUnit, 0);
+}
+
+void Renderer::bind_atlas(const FrameView& frame) {
+  ShaderProgram& p = *food_shader_;
+  const bool has_atlas = atlas_ != nullptr && atlas_->frame_count() > 0;
+  p.set("u_has_atlas", has_atlas ? 1 : 0);
+  if (!has_atlas) return;
+  const int last = atlas_->frame_count() - 1;
+  const double f = std::clamp(frame.clock_frame, 0.0, static_cast<double>(last));
+  const int f0 = static_cast<int>(std::floor(f));
+  p.set("u_layer0", static_cast<float>(f0));
+  p.set("u_layer1", static_cast<float>(std::min(f0 + 1, last)));
+  p.set("u_blend", static_cast<float>(f - f0));
+  p.set("u_height_unit_m", static_cast<float>(atlas_->height_unit_m()));
+  // The local pile top is the mean over about a centimetre of the frame.
+  const double texels_per_cm = 0.01 * atlas_->frame_size_px() / atlas_->extent_m();
+  p.set("u_ref_lod", static_cast<float>(std::max(0.0, std::log2(std::max(1.0, texels_per_cm)))));
+  const std::pair<Unit, unsigned> units[] = {
+      {kColorUnit, atlas_->color()}, {kHeightMapUnit, atlas_->height()}, {kDeepUnit, atlas_->color()}};
+  for (const auto& [unit, tex] : units) {
+    glActiveTexture(GL_TEXTURE0 + unit);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, tex);
+  }
+  glBindSampler(kDeepUnit, atlas_->mirrored_sampler());
+  p.set("u_color", static_cast<int>(kColorUnit));
+  p.set("u_height_map", static_cast<int>(kHeightMapUnit));
+  p.set("u_deep", static_cast<int>(kDeepUnit));
+}
+
+void Renderer::draw_pieces(const DrawContext& c) {
+  ShaderProgram& p = *piece_shader_;
+  p.use();
+  p.set("u_model", c.model);
+  p.set("u_view_proj", c.view_proj);
+  p.set("u_width_m", settings_.piece_width_m);
+  p.set("u_length_m", settings_.piece_length_m);
+  p.set("u_albedo", settings_.piece);
+  p.set("u_segments", shaders::kPieceSegments);
+  p.set("u_existence", existence_shown_);
+  p.set("u_surface", static_cast<int>(kSurfaceUnit));
+  p.set("u_grid_origin", Eigen::Vector2f(model_.grid_origin_m.cast<float>()));
+  p.set("u_grid_h", static_cast<float>(model_.cell_size_m));
+  p.set("u_hide_above_m", 2.0f * settings_.coverage_full_m);
+  p.set("u_debug", mask_mode_ ? 1 : 0);
+  glBindVertexArray(piece_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, piece_vbo_);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(points_.size() * sizeof(float)), points_.data());
+  if (mask_mode_) glColorMask(GL_FALSE, GL_TRUE, GL_TRUE, GL_TRUE);  // pieces lie on the outline, not in it
+  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 2 * (shaders::kPieceSegments + 1), static_cast<GLsizei>(points_.size() / 3));
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+
+void Renderer::draw_spatula(const FrameView& frame, const DrawContext& c) {
+  const auto corners = food::spatula_corners(*frame.model, frame.spatula);
+  std::array<Eigen::Vector3f, 4> q;
+  for (std::size_t i = 0; i < 4; ++i) q[i] = corners[i].cast<float>();
+  const Eigen::Vector3f n = (q[1] - q[0]).cross(q[3] - q[0]).normalized();
+  std::array<float, 36> v{};
+  std::size_t k = 0;
+  for (const Eigen::Vector3f* p : {&q[0], &q[1], &q[2], &q[0], &q[2], &q[3]}) {
+    for (const float f : {p->x(), p->y(), p->z(), n.x(), n.y(), n.z()}) v[k++] = f;
+  }
+  use_common(*solid_shader_, c);
+  solid_shader_->set("u_albedo", settings_.spatula);
+  glBindVertexArray(spatula_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, spatula_vbo_);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data());
+  glDrawArrays(GL_TRIANGLES, 0, 6);
 }
 
 void Renderer::set_notice(std::string_view view) {

@@ -2,80 +2,198 @@
 
 namespace np::view::shaders {
 
-// Shared lighting: ambient + Lambert + Blinn-Phong, one directional light, world frame.
-#define NP_LIGHTING                                                                 \
-  "uniform vec3 u_light_dir;\n"                                                     \
-  "uniform vec3 u_eye;\n"                                                           \
-  "vec3 shade(vec3 albedo, vec3 n, vec3 p, float spec_weight, float shininess) {\n" \
-  "  vec3 l = normalize(u_light_dir);\n"                                            \
-  "  vec3 v = normalize(u_eye - p);\n"                                              \
-  "  if (dot(n, v) < 0.0) n = -n;\n"                                                \
-  "  float diff = max(dot(n, l), 0.0);\n"                                           \
-  "  float spec = pow(max(dot(n, normalize(l + v)), 0.0), shininess);\n"            \
-  "  return albedo * (0.32 + 0.68 * diff) + vec3(spec_weight * spec);\n"            \
+// Shared by the food and the pan: dark seasoned metal (a broad sheen and a sharp highlight, one
+// directional light) and the debug switch that turns a frame into a mask of what it shows.
+#define NP_COMMON                                                                      \
+  "uniform vec3 u_light_dir;\n"                                                        \
+  "uniform vec3 u_eye;\n"                                                              \
+  "uniform int u_debug;\n"                                                             \
+  "vec3 metal(vec3 albedo, vec3 n, vec3 p, float shade) {\n"                           \
+  "  vec3 l = normalize(u_light_dir);\n"                                               \
+  "  vec3 v = normalize(u_eye - p);\n"                                                 \
+  "  if (dot(n, v) < 0.0) n = -n;\n"                                                   \
+  "  vec3 h = normalize(l + v);\n"                                                     \
+  "  float diff = max(dot(n, l), 0.0);\n"                                              \
+  "  float nh = max(dot(n, h), 0.0);\n"                                                \
+  "  float fres = pow(1.0 - max(dot(n, v), 0.0), 5.0);\n"                              \
+  "  float spec = 0.10 * pow(nh, 12.0) + 0.55 * pow(nh, 180.0);\n"                     \
+  "  return albedo * (0.30 * (0.4 + 0.6 * shade) + 0.70 * diff * shade) + vec3(spec * shade + 0.08 * fres);\n" \
   "}\n"
 
 const char* const kFoodVertex = R"(#version 330 core
-layout(location = 0) in vec3 a_pos;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec2 a_uv;
-layout(location = 3) in float a_height;
+layout(location = 0) in vec2 a_xy;  // pan frame, m: a point of the fixed disc mesh
 uniform mat4 u_model;
 uniform mat4 u_view_proj;
 uniform mat3 u_normal_matrix;
+uniform sampler2D u_surface;  // per grid point: height (m), normal x, normal y, 1 (RGBA32F)
+uniform sampler2D u_offsets;  // texture-sliding offset T_IJ at quad centres, m (RG32F)
+uniform vec2 u_grid_origin;
+uniform float u_grid_h;
+uniform vec2 u_anim_offset;
+uniform float u_extent;
+uniform vec2 u_coverage;
 out vec3 v_world;
 out vec3 v_normal;
+out vec3 v_normal_pan;
+out vec3 v_pan;
 out vec2 v_uv;
 out float v_height;
+out float v_contact;  // darkening of the pan next to and under the food
+
+// Cubic B-spline of the grid from four bilinear fetches: smooth (C2) across cells, so neither
+// the surface nor the food's outline shows the grid, and never above the cells' heights.
+vec4 surface_at(vec2 xy) {
+  vec2 size = vec2(textureSize(u_surface, 0));
+  vec2 g = (xy - u_grid_origin) / u_grid_h;
+  vec2 i = floor(g);
+  vec2 f = g - i;
+  vec2 f2 = f * f;
+  vec2 f3 = f2 * f;
+  vec2 w0 = (1.0 - 3.0 * f + 3.0 * f2 - f3) / 6.0;
+  vec2 w1 = (4.0 - 6.0 * f2 + 3.0 * f3) / 6.0;
+  vec2 w2 = (1.0 + 3.0 * f + 3.0 * f2 - 3.0 * f3) / 6.0;
+  vec2 w3 = f3 / 6.0;
+  vec2 s0 = w0 + w1;
+  vec2 s1 = w2 + w3;
+  vec2 p0 = (i - 1.0 + w1 / s0 + 0.5) / size;
+  vec2 p1 = (i + 1.0 + w3 / s1 + 0.5) / size;
+  return s0.y * (s0.x * texture(u_surface, p0) + s1.x * texture(u_surface, vec2(p1.x, p0.y))) +
+         s1.y * (s0.x * texture(u_surface, vec2(p0.x, p1.y)) + s1.x * texture(u_surface, p1));
+}
+
 void main() {
+  vec4 s = surface_at(a_xy);
+  float z = s.x;
+  vec3 n = vec3(s.y, s.z, sqrt(max(0.0, 1.0 - s.y * s.y - s.z * s.z)));
+  v_contact = 1.0 - 0.55 * smoothstep(0.0, 2.0 * u_coverage.y, z);
+  // Offsets blended between quads (bilinear at quad centres) keep long strands whole.
+  vec2 t = texture(u_offsets, (a_xy - u_grid_origin) / u_grid_h / vec2(textureSize(u_offsets, 0))).rg;
+  v_uv = (a_xy - t - u_anim_offset) / u_extent + 0.5;
   // Lift the surface a hair above the floor so bare floor and thin food never z-fight.
-  vec4 w = u_model * vec4(a_pos + vec3(0.0, 0.0, 0.0004), 1.0);
+  vec4 w = u_model * vec4(a_xy, z + 0.0004, 1.0);
   v_world = w.xyz;
-  v_normal = u_normal_matrix * a_normal;
-  v_uv = a_uv;
-  v_height = a_height;
+  v_normal = u_normal_matrix * n;
+  v_normal_pan = n;
+  v_pan = vec3(a_xy, z);
+  v_height = z;
   gl_Position = u_view_proj * w;
 }
 )";
 
-const char* const kFoodFragment = "#version 330 core\n" NP_LIGHTING R"(
-uniform sampler2DArray u_color;
-uniform sampler2DArray u_normal_map;
+const char* const kFoodFragment = "#version 330 core\n" NP_COMMON R"(
+uniform sampler2DArray u_color;       // baked frames: sRGB colour, straight alpha = coverage
+uniform sampler2DArray u_height_map;  // pile height above the floor, normalised 16-bit
+uniform sampler2DArray u_deep;        // u_color again, mirrored-repeat: the pile's lower layer
 uniform int u_has_atlas;
 uniform float u_layer0;
 uniform float u_layer1;
 uniform float u_blend;
-uniform vec3 u_base;
+uniform float u_height_unit_m;  // metres per normalised height
+uniform float u_extent;
+uniform float u_relief_m;       // deepest a gap between strands appears
+uniform float u_ref_lod;        // mip level whose mean stands for the local pile top
+uniform vec3 u_eye_pan;
+uniform vec3 u_light_pan;
+uniform vec3 u_base;            // food colour without an atlas
 uniform vec3 u_floor;
-uniform vec3 u_pan_x;
+uniform vec3 u_gap;             // the shadowed pan seen through deep gaps in the pile
+uniform float u_deep_shade;     // how much darker the lower layer is than the top
+uniform float u_relight_ambient;
 uniform vec2 u_coverage;
+uniform mat3 u_normal_matrix;
+uniform sampler2D u_light;  // light past the pile (1) or its shadow (0), over the grid's square
+uniform vec2 u_grid_origin;
+uniform float u_light_side;  // side of that square, m
 in vec3 v_world;
 in vec3 v_normal;
+in vec3 v_normal_pan;
+in vec3 v_pan;
 in vec2 v_uv;
 in float v_height;
+in float v_contact;
 out vec4 o_color;
-void main() {
-  vec3 n = normalize(v_normal);
-  vec3 albedo = u_base;
-  float spec_weight = 0.05;
-  if (u_has_atlas != 0) {
-    // Atlas rows run top-down with image up = +y on the floor, so t = 1 - v.
-    vec2 st = vec2(v_uv.x, 1.0 - v_uv.y);
-    vec4 c = mix(texture(u_color, vec3(st, u_layer0)), texture(u_color, vec3(st, u_layer1)), u_blend);
-    vec3 m = mix(texture(u_normal_map, vec3(st, u_layer0)).xyz, texture(u_normal_map, vec3(st, u_layer1)).xyz, u_blend);
-    m = m * 2.0 - 1.0;
-    // The normal map is relative to a flat floor (+z up); bend it onto the heightfield's normal.
-    vec3 t = normalize(u_pan_x - n * dot(n, u_pan_x));
-    vec3 b = cross(n, t);
-    vec3 nm = normalize(t * m.x + b * m.y + n * max(m.z, 0.05));
-    n = normalize(mix(n, nm, c.a));
-    albedo = mix(u_base, c.rgb, c.a);
-    spec_weight = mix(0.05, 0.35, c.a);
+
+float depth_at(vec2 st, float top_m) {
+  float h = texture(u_height_map, vec3(st, u_layer0)).r * u_height_unit_m;
+  return clamp(top_m - h, 0.0, u_relief_m);
+}
+
+// Parallax occlusion: walk the view ray down into the baked pile until it meets a strand, so
+// strands hide the gaps beside them at the camera's angle and under a tilt.
+vec2 relief_hit(vec2 st0, vec2 par) {
+  float top_m = textureLod(u_height_map, vec3(st0, u_layer0), u_ref_lod).r * u_height_unit_m + 0.0015;
+  const int kSteps = 4;
+  float dstep = u_relief_m / float(kSteps);
+  vec2 prev_st = st0;
+  float prev_gap = depth_at(st0, top_m);
+  if (prev_gap <= 0.0) return st0;
+  for (int k = 1; k <= kSteps; ++k) {
+    float ray = dstep * float(k);
+    vec2 st = st0 + par * ray;
+    float gap = depth_at(st, top_m) - ray;
+    if (gap <= 0.0) return mix(prev_st, st, prev_gap / max(prev_gap - gap, 1e-6));
+    prev_st = st;
+    prev_gap = gap;
   }
-  float coverage = smoothstep(u_coverage.x, u_coverage.y, v_height);
-  vec3 lit_food = shade(albedo, n, v_world, spec_weight, 40.0);
-  vec3 lit_floor = shade(u_floor, normalize(v_normal), v_world, 0.25, 60.0);
-  o_color = vec4(mix(lit_floor, lit_food, coverage), 1.0);
+  return prev_st;
+}
+
+vec4 frame_color(sampler2DArray tex, vec2 st) {
+  return mix(texture(tex, vec3(st, u_layer0)), texture(tex, vec3(st, u_layer1)), u_blend);
+}
+
+// The lower layer: the same frame turned about the pan's centre, seen deeper through the gaps.
+vec2 deep_coords(vec2 st0, vec2 par) {
+  const mat2 turn = mat2(-0.7374, 0.6755, -0.6755, -0.7374);
+  return vec2(0.5) + turn * (st0 - vec2(0.5)) + par * u_relief_m;
+}
+
+// Baked colour relit for the pan's tilt and the surface's slope (1 on a level, flat pile).
+float relight(vec3 n_pan) {
+  vec3 l = normalize(u_light_pan);
+  float now = u_relight_ambient + (1.0 - u_relight_ambient) * max(dot(n_pan, l), 0.0);
+  float baked = u_relight_ambient + (1.0 - u_relight_ambient) * normalize(vec3(-0.4, -0.5, 1.0)).z;
+  return now / baked;
+}
+
+void main() {
+  vec3 n_world = normalize(v_normal);
+  vec3 view_pan = normalize(u_eye_pan - v_pan);
+  vec3 n_pan = normalize(v_normal_pan);
+  float env = smoothstep(u_coverage.x, u_coverage.y, v_height);
+  float sun = texture(u_light, (v_pan.xy - u_grid_origin) / u_light_side).r;
+  // The pan under and around the food is flat: the heightfield's slope belongs to the food.
+  vec3 floor_n = normalize(u_normal_matrix * vec3(0.0, 0.0, 1.0));
+  vec3 floor_rgb = metal(u_floor, floor_n, v_world, sun) * mix(1.0, v_contact, 1.0 - env);
+  if (env <= 0.0 && u_debug == 0) {
+    o_color = vec4(floor_rgb, 1.0);
+    return;
+  }
+
+  vec3 food = u_base;
+  float strands = 1.0;
+  if (u_has_atlas != 0) {
+    vec2 st0 = vec2(v_uv.x, 1.0 - v_uv.y);  // atlas rows run top-down, image up = +y
+    vec2 par = vec2(-view_pan.x, view_pan.y) / max(view_pan.z, 0.3) / u_extent;
+    vec2 st = relief_hit(st0, par);
+    vec4 top = frame_color(u_color, st);
+    vec4 deep = texture(u_deep, vec3(deep_coords(st0, par), u_layer0));
+    // Through a gap: the pan itself where the food is thin, the pile's shadowed depth where thick.
+    vec3 hole = mix(floor_rgb, u_gap, smoothstep(u_coverage.y, 4.0 * u_coverage.y, v_height));
+    vec3 under = mix(hole, deep.rgb * u_deep_shade, deep.a);
+    food = mix(under, top.rgb, top.a) * relight(n_pan);
+    strands = top.a + (1.0 - top.a) * deep.a;
+  }
+  food *= mix(0.6, 1.0, sun);
+  // Inside the food every pixel is food; towards its rim only the strands themselves remain, so
+  // the edge breaks up into strand ends and gaps over the pan instead of a blurred blob.
+  float presence = env >= 1.0 ? 1.0 : smoothstep(1.0 - env, 1.0 - env + 0.25, strands) * step(0.001, env);
+  if (u_debug != 0) {
+    float is_food = step(0.5, presence);
+    o_color = vec4(step(0.001, env), is_food * strands, is_food, 1.0);
+    return;
+  }
+  o_color = vec4(mix(floor_rgb, food, presence), 1.0);
 }
 )";
 
@@ -95,35 +213,84 @@ void main() {
 }
 )";
 
-const char* const kSolidFragment = "#version 330 core\n" NP_LIGHTING R"(
+const char* const kSolidFragment = "#version 330 core\n" NP_COMMON R"(
 uniform vec3 u_albedo;
 in vec3 v_world;
 in vec3 v_normal;
 out vec4 o_color;
-void main() { o_color = vec4(shade(u_albedo, normalize(v_normal), v_world, 0.3, 30.0), 1.0); }
-)";
-
-const char* const kPointVertex = R"(#version 330 core
-layout(location = 0) in vec3 a_pos;
-uniform mat4 u_model;
-uniform mat4 u_view;
-uniform mat4 u_proj;
-uniform float u_size_px_at_1m;
 void main() {
-  vec4 v = u_view * u_model * vec4(a_pos, 1.0);
-  gl_Position = u_proj * v;
-  gl_PointSize = max(1.0, u_size_px_at_1m / max(-v.z, 0.01));
+  if (u_debug != 0) {
+    o_color = vec4(0.0, 0.0, 0.0, 1.0);
+    return;
+  }
+  o_color = vec4(metal(u_albedo, normalize(v_normal), v_world, 1.0), 1.0);
 }
 )";
 
-const char* const kPointFragment = R"(#version 330 core
+// Spilled food as short, gently curved pieces of noodle lying flat: one triangle strip of
+// kPieceSegments segments per particle (instanced), turned, bent and sized by a hash of its index
+// so no two pieces line up.
+const char* const kPieceVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_center;  // pan frame, m
+uniform mat4 u_model;
+uniform mat4 u_view_proj;
+uniform float u_width_m;
+uniform float u_length_m;
+uniform int u_segments;
+uniform int u_existence;       // the first u_existence instances are existence-probability particles
+uniform sampler2D u_surface;   // the food's grid (height in .x)
+uniform vec2 u_grid_origin;
+uniform float u_grid_h;
+uniform float u_hide_above_m;  // existence pieces on food thicker than this are hidden in the pile
+out vec2 v_across;
+out float v_tone;
+float hash(uint x) {
+  x ^= x >> 16; x *= 0x7feb352du; x ^= x >> 15; x *= 0x846ca68bu; x ^= x >> 16;
+  return float(x & 0xffffu) / 65535.0;
+}
+void main() {
+  uint id = uint(gl_InstanceID);
+  float under = texture(u_surface, ((a_center.xy - u_grid_origin) / u_grid_h + 0.5) / vec2(textureSize(u_surface, 0))).x;
+  if (gl_InstanceID < u_existence && under > u_hide_above_m) {
+    gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // outside the clip volume: not drawn
+    v_across = vec2(0.0);
+    v_tone = 0.0;
+    return;
+  }
+  float heading = 6.2831853 * hash(id * 3u + 1u);
+  float len = u_length_m * (0.5 + hash(id * 3u + 2u));
+  float bend = (hash(id * 3u + 3u) - 0.5) * 3.0;  // total turn along the piece, rad
+  float s = float(gl_VertexID / 2) / float(u_segments) - 0.5;  // -0.5 .. 0.5 along the piece
+  float side = float(gl_VertexID & 1) * 2.0 - 1.0;
+  // A circular arc through the centre: heading turns by bend * s, position is its integral.
+  float a = heading + bend * s;
+  vec2 along = vec2(cos(a), sin(a));
+  vec2 mid = abs(bend) < 1e-3 ? along * (len * s)
+           : (vec2(sin(a) - sin(heading), cos(heading) - cos(a)) * (len / bend));
+  vec2 xy = a_center.xy + mid + vec2(-along.y, along.x) * (0.5 * u_width_m * side);
+  v_across = vec2(side, 2.0 * s);
+  v_tone = 0.85 + 0.3 * hash(id * 7u + 5u);
+  gl_Position = u_view_proj * (u_model * vec4(xy, a_center.z + 0.5 * u_width_m, 1.0));
+}
+)";
+
+const char* const kPieceFragment = R"(#version 330 core
 uniform vec3 u_albedo;
+uniform int u_debug;
+in vec2 v_across;
+in float v_tone;
 out vec4 o_color;
 void main() {
-  vec2 d = gl_PointCoord * 2.0 - 1.0;
-  float r2 = dot(d, d);
-  if (r2 > 1.0) discard;
-  o_color = vec4(u_albedo * (0.75 + 0.25 * sqrt(1.0 - r2)), 1.0);
+  // A round noodle seen from above: bright along its top, darker at its flanks and cut ends.
+  float across = v_across.x;
+  float top = sqrt(max(0.0, 1.0 - across * across));
+  float ends = smoothstep(1.0, 0.8, abs(v_across.y));
+  if (u_debug != 0) {
+    o_color = vec4(0.0, 1.0, 1.0, 1.0);
+    return;
+  }
+  vec3 c = u_albedo * v_tone * (0.35 + 0.65 * top) * mix(0.6, 1.0, ends) + vec3(0.12 * pow(top, 24.0));
+  o_color = vec4(c, 1.0);
 }
 )";
 
@@ -145,6 +312,6 @@ out vec4 o_color;
 void main() { o_color = texture(u_text, v_uv); }
 )";
 
-#undef NP_LIGHTING
+#undef NP_COMMON
 
 }  // namespace np::view::shaders

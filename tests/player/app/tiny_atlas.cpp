@@ -38,13 +38,14 @@ std::filesystem::path write_tiny_atlas(const std::filesystem::path& dir, const T
       const cv::Point origin((k % cols) * spec.frame_px, (k / cols) * spec.frame_px);
       const double turn = 2.0 * std::numbers::pi * f / spec.frame_count;
       const double c = 0.5 * spec.frame_px;
-      for (int s = -3; s <= 3; ++s) {  // seven parallel strands through the frame, turned by f
-        const double off = s * spec.frame_px / 9.0;
+      const int half = spec.strands / 2;
+      for (int s = -half; s <= spec.strands - 1 - half; ++s) {  // parallel strands through the frame, turned by f
+        const double off = s * spec.frame_px / (spec.strands + 2.0);
         const cv::Point2d dir(std::cos(turn), std::sin(turn));
         const cv::Point2d nrm(-dir.y, dir.x);
-        const cv::Point2d a = cv::Point2d(c, c) + nrm * off - dir * (0.45 * spec.frame_px);
-        const cv::Point2d b = cv::Point2d(c, c) + nrm * off + dir * (0.45 * spec.frame_px);
-        cv::line(color, origin + cv::Point(a), origin + cv::Point(b), cv::Scalar(180, 238, 245, 255), 3, cv::LINE_8);
+        const cv::Point2d a = cv::Point2d(c, c) + nrm * off - dir * (0.5 * spec.length * spec.frame_px);
+        const cv::Point2d b = cv::Point2d(c, c) + nrm * off + dir * (0.5 * spec.length * spec.frame_px);
+        cv::line(color, origin + cv::Point(a), origin + cv::Point(b), cv::Scalar(180, 238, 245, 255), spec.strand_px, cv::LINE_8);
       }
     }
     char name[64];

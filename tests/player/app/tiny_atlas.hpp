@@ -16,6 +16,9 @@ struct TinyAtlasSpec {
   int rows = 2;            ///< frame rows per page (so 12 frames = 2 pages)
   double extent_m = 0.30;  ///< side of the floor square a frame covers
   double fps = 28.0;
+  int strands = 7;         ///< parallel strands across the frame, frame_px / (strands + 2) apart
+  int strand_px = 3;       ///< drawn width of a strand
+  double length = 0.9;     ///< strand length as a fraction of the frame side
 };
 
 /// Writes the atlas into `dir` (created) and returns `dir`.

@@ -66,15 +66,19 @@ double mean_row(const std::vector<std::uint8_t>& px, int x0, int x1) {
 
 }  // namespace
 
-TEST_CASE("headless frame: warm food in the pan's middle - background at the corners", "[view][gl]") {
+TEST_CASE("headless frame: noodles in the pan's middle - background at the corners", "[view][gl]") {
   Scene s;
   const auto px = s.render();
   CHECK(is_background(at(px, 0, 0)));
   CHECK(is_background(at(px, kW - 1, 0)));
-  const std::uint8_t* mid = at(px, kW / 2, 140);
-  INFO("centre pixel " << int(mid[0]) << "," << int(mid[1]) << "," << int(mid[2]));
-  CHECK(mid[0] > 90);
-  CHECK(mid[0] > mid[2] + 40);  // food or noodles: red well above blue (the pan is grey)
+  // The tiny atlas's cream strands cross the middle of the food: some of its pixels are bright
+  // and warm (red well above blue; the pan is grey).
+  int warm = 0;
+  for (int y = 120; y < 160; ++y) {
+    for (int x = kW / 2 - 30; x < kW / 2 + 30; ++x) warm += at(px, x, y)[0] > 120 && at(px, x, y)[0] > at(px, x, y)[2] + 40;
+  }
+  INFO(warm << " warm pixels of 2400");
+  CHECK(warm > 300);
 }
 
 TEST_CASE("the same state renders to identical pixels", "[view][gl]") {
