@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -14,31 +15,28 @@ int kernel_px(double m, double sample_m) {
   return std::max(3, k);
 }
 
-/// A ray from a sample towards the light over the height map, one sample across per step.
-struct ShadowMarch {
-  double di = 0.0, dj = 0.0;     // columns and rows per step
-  double rise_m = 0.0;           // the ray's climb per step
-  double top_m = 0.0;            // the highest noodle top in the frame
-  double bias_m = 0.0;           // start offset, so a sample does not shadow itself
-  double soft0_m = 0.0;          // penumbra at the start
-  double soft_per_step_m = 0.0;  // penumbra growth per step
-  int steps = 0;
-
-  /// The light's visibility at sample (i, j) of height h0.
-  float visibility(const cv::Mat& h, int i, int j, float h0) const {
-    double worst = 0.0;
-    for (int k = 1; k <= steps; ++k) {
-      const double ray = h0 + bias_m + k * rise_m;
-      if (ray >= top_m) break;  // above every noodle: nothing further can block
-      const int x = static_cast<int>(std::lround(i + k * di));
-      const int y = static_cast<int>(std::lround(j + k * dj));
-      if (x < 0 || y < 0 || x >= h.cols || y >= h.rows) break;  // frames hold every noodle
-      const double blocked = h.ptr<float>(y)[x] - ray;
-      if (blocked > 0.0) worst = std::max(worst, blocked / (soft0_m + k * soft_per_step_m));
-    }
-    return static_cast<float>(1.0 - std::min(1.0, worst));
-  }
+/// One step of a ray towards the light: where it lands, relative to its sample, and how high.
+struct ShadowStep {
+  int dx = 0, dy = 0;     // columns and rows from the ray's sample
+  double rise_m = 0.0;    // the ray's height above its start (plus the start offset)
+  double inv_soft = 0.0;  // 1 / penumbra width there, 1/m
 };
+
+/// The light's visibility at sample (i, j) of height h0, marching `steps` (the same offsets for
+/// every sample: the march costs no rounding per sample).
+float visibility(const cv::Mat& h, int i, int j, float h0, const std::vector<ShadowStep>& steps, double top_m) {
+  double worst = 0.0;
+  for (const ShadowStep& st : steps) {
+    const double ray = h0 + st.rise_m;
+    if (ray >= top_m) break;  // above every noodle: nothing further can block
+    const int x = i + st.dx;
+    const int y = j + st.dy;
+    if (x < 0 || y < 0 || x >= h.cols || y >= h.rows) break;  // frames hold every noodle
+    worst = std::max(worst, (h.ptr<float>(y)[x] - ray) * st.inv_soft);
+    if (worst >= 1.0) return 0.0f;
+  }
+  return static_cast<float>(1.0 - worst);
+}
 
 }  // namespace
 
@@ -60,21 +58,23 @@ void sun_visibility(const cv::Mat& height, const Dir3& light, double diameter_m,
   out.setTo(1.0f);
   const double lxy = std::hypot(light[0], light[1]);
   if (lxy < 1e-6 || light[2] <= 0.0) return;  // light from straight above casts no visible shadow
-  ShadowMarch m;
-  cv::minMaxLoc(height, nullptr, &m.top_m);
-  m.di = light[0] / lxy;   // columns run along +x
-  m.dj = -light[1] / lxy;  // rows run along -y
-  m.rise_m = sample_m * light[2] / lxy;
-  m.bias_m = 0.1 * diameter_m;
-  m.soft0_m = 0.2 * diameter_m;
-  // The penumbra widens by tan(11 deg) of the distance along the ray: blockers far away blur.
-  m.soft_per_step_m = 0.2 * sample_m / lxy;
-  m.steps = static_cast<int>(std::ceil(8.0 * diameter_m / sample_m));
+  double top_m = 0.0;
+  cv::minMaxLoc(height, nullptr, &top_m);
+  std::vector<ShadowStep> steps(static_cast<std::size_t>(std::ceil(8.0 * diameter_m / sample_m)));
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const double t = static_cast<double>(k + 1);  // samples travelled across the floor
+    ShadowStep& st = steps[k];
+    st.dx = static_cast<int>(std::lround(t * light[0] / lxy));   // columns run along +x
+    st.dy = static_cast<int>(std::lround(-t * light[1] / lxy));  // rows run along -y
+    st.rise_m = 0.1 * diameter_m + t * sample_m * light[2] / lxy;
+    // The penumbra widens by tan(11 deg) of the distance along the ray: blockers far away blur.
+    st.inv_soft = 1.0 / (0.2 * diameter_m + 0.2 * t * sample_m / lxy);
+  }
   for (int j = 0; j < height.rows; ++j) {
     const float* h = height.ptr<float>(j);
     float* o = out.ptr<float>(j);
     for (int i = 0; i < height.cols; ++i) {
-      if (h[i] > 0.0f) o[i] = m.visibility(height, i, j, h[i]);
+      if (h[i] > 0.0f) o[i] = visibility(height, i, j, h[i], steps, top_m);
     }
   }
 }

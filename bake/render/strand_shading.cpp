@@ -33,7 +33,8 @@ double StrandShader::highlight(const Dir3& n, const Dir3& t) const {
   const Dir3 hp{half_[0] - th * t[0], half_[1] - th * t[1], half_[2] - th * t[2]};
   const double hp_len = std::sqrt(dot(hp, hp));
   if (along <= 0.0 || hp_len <= 1e-9) return 0.0;
-  const double across = std::max(0.0, dot(n, hp) / hp_len);
+  const double across = dot(n, hp) / hp_len;
+  if (across <= 0.0) return 0.0;  // the half of the tube turned away from H
   return settings_.specular * std::pow(along, settings_.shininess) * std::pow(across, settings_.tube_shininess);
 }
 
