@@ -74,7 +74,7 @@ solver:
   gravity_m_s2: 9.81     # |g| along -z, m/s^2
 
 render:                  # how `bake render` draws frames (docs/scene.md, "render")
-  frame_size_px: 256     # side of one square frame, px (even)
+  frame_size_px: 256     # side of one square frame, px (even); it spans the pan's diameter, more if the pile strays
   supersample: 2         # n x n samples per pixel, 1 .. 4
 
 output:
