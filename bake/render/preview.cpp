@@ -18,11 +18,12 @@ namespace fs = std::filesystem;
 namespace np::render {
 namespace {
 
-/// The pan floor seen from above: dark steel inside the rim, near-black outside.
-cv::Mat pan_background(int n) {
+/// The pan floor seen from above, `fill` (0..1] of the image wide: dark steel inside the rim,
+/// near-black outside.
+cv::Mat pan_background(int n, double fill) {
   cv::Mat bg(n, n, CV_8UC3, cv::Scalar(22, 22, 24));
   const cv::Point c(n / 2, n / 2);
-  const int r = n / 2 - 1;
+  const int r = static_cast<int>(std::lround(0.5 * n * fill)) - 1;
   cv::circle(bg, c, r, cv::Scalar(58, 60, 64), cv::FILLED, cv::LINE_AA);
   cv::circle(bg, c, r, cv::Scalar(110, 112, 118), std::max(1, n / 128), cv::LINE_AA);
   return bg;
@@ -30,10 +31,12 @@ cv::Mat pan_background(int n) {
 
 }  // namespace
 
-cv::Mat composite_frame(const atlas::LoadedAtlas& a, int frame) {
+cv::Mat composite_frame(const atlas::LoadedAtlas& a, int frame, double pan_diameter_m) {
   const atlas::Manifest& m = a.manifest;
   const int n = m.frame_width_px;
-  cv::Mat out = pan_background(n);
+  // A frame may cover more than the pan (docs/atlas-format.md): the pan is drawn to its scale.
+  const double fill = pan_diameter_m > 0.0 ? std::min(1.0, pan_diameter_m / m.extent_m) : 1.0;
+  cv::Mat out = pan_background(n, fill);
   const atlas::LayerImages f = atlas::copy_frame(a, frame);
   const auto& c = m.centroid_uv[static_cast<std::size_t>(frame)];
   const int ox = static_cast<int>(std::lround((c[0] - 0.5) * n));
@@ -62,7 +65,7 @@ fs::path contact_sheet_path_for(const fs::path& video) {
   return video.parent_path() / (video.stem().string() + "-contact-sheet.png");
 }
 
-PreviewResult write_preview(const atlas::LoadedAtlas& a, const fs::path& video, int sheet_frames) {
+PreviewResult write_preview(const atlas::LoadedAtlas& a, const fs::path& video, int sheet_frames, double pan_diameter_m) {
   const atlas::Manifest& m = a.manifest;
   const int n = m.frame_width_px;
   PreviewResult result;
@@ -91,7 +94,7 @@ PreviewResult write_preview(const atlas::LoadedAtlas& a, const fs::path& video, 
       failed.push_back(choice.codec);
       continue;
     }
-    for (int f = 0; f < m.frame_count; ++f) writer.write(composite_frame(a, f));
+    for (int f = 0; f < m.frame_count; ++f) writer.write(composite_frame(a, f, pan_diameter_m));
     writer.release();
     std::error_code ec;
     if (!fs::is_regular_file(staged.temp(), ec) || fs::file_size(staged.temp(), ec) == 0) {
@@ -116,7 +119,7 @@ PreviewResult write_preview(const atlas::LoadedAtlas& a, const fs::path& video, 
   for (int i = 0; i < k; ++i) {
     const int f = k == 1 ? 0 : static_cast<int>(std::lround(static_cast<double>(i) * (m.frame_count - 1) / (k - 1)));
     cv::Mat tile = sheet(cv::Rect((i % cols) * n, (i / cols) * n, n, n));
-    composite_frame(a, f).copyTo(tile);
+    composite_frame(a, f, pan_diameter_m).copyTo(tile);
     const double scale = std::max(0.3, n / 512.0);
     cv::putText(tile, "frame " + std::to_string(f), cv::Point(4, static_cast<int>(18 * scale) + 2),
                 cv::FONT_HERSHEY_SIMPLEX, 0.5 * scale, cv::Scalar(230, 230, 230), 1, cv::LINE_AA);

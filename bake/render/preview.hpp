@@ -23,9 +23,10 @@ struct PreviewResult {
   std::string warning;                  ///< one line when the video fell back or failed, else ""
 };
 
-/// Frame `frame` composited over the pan (a frame_size x frame_size BGR image covering the pan's
-/// diameter), placed at its recorded centroid.
-cv::Mat composite_frame(const atlas::LoadedAtlas& atlas, int frame);
+/// Frame `frame` composited over the pan (a frame_size x frame_size BGR image covering the frame's
+/// extent around the pan's centre), placed at its recorded centroid. The pan is drawn
+/// `pan_diameter_m` wide (0: as wide as the image, for atlases whose extent is the pan).
+cv::Mat composite_frame(const atlas::LoadedAtlas& atlas, int frame, double pan_diameter_m = 0.0);
 
 /// The contact sheet's path for a preview video: `<dir>/<stem>-contact-sheet.png`.
 std::filesystem::path contact_sheet_path_for(const std::filesystem::path& video);
@@ -35,7 +36,8 @@ std::filesystem::path contact_sheet_path_for(const std::filesystem::path& video)
 /// `video_codecs_for(video)` (H.264, then MPEG-4 Part 2), then Motion-JPEG in `<stem>.avi`; a
 /// fallback is named in `warning`. If no video can be written at all the contact sheet is still
 /// written and `warning` says why. Throws np::UserError (exit 3) if the contact sheet cannot be
-/// written.
-PreviewResult write_preview(const atlas::LoadedAtlas& atlas, const std::filesystem::path& video, int sheet_frames = 12);
+/// written. `pan_diameter_m` as in composite_frame.
+PreviewResult write_preview(const atlas::LoadedAtlas& atlas, const std::filesystem::path& video, int sheet_frames = 12,
+                            double pan_diameter_m = 0.0);
 
 }  // namespace np::render

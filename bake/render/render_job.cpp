@@ -71,7 +71,7 @@ RenderReport run_render(const RenderJob& job, ProgressMode progress, bool quiet,
   report.manifest = write_atlas(clip, settings, options, out, progress);
   if (!job.preview.empty()) {
     const atlas::LoadedAtlas loaded = atlas::load_atlas(out);
-    report.preview = write_preview(loaded, job.preview);
+    report.preview = write_preview(loaded, job.preview, 12, 2.0 * clip.pan_radius_m);
     if (!report.preview.warning.empty()) std::cerr << "bake: " << report.preview.warning << '\n';
   }
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -46,6 +46,24 @@ TEST_CASE("a preview frame places the noodles at the frame's recorded centroid",
   CHECK((lo + hi + 1) / 2.0 == Approx(16.0).margin(1.0));
 }
 
+TEST_CASE("a preview draws the pan to scale when the frames cover more than the pan", "[render][preview]") {
+  np::test::TempDir dir("preview");
+  // A 19 cm noodle and a clump near the right rim of a 0.1 m pan: the frames widen past 0.2 m.
+  std::vector<np::test::Strand> strands{{-0.095, 0.0, 0.002, 0.095, 0.0, 0.002, 0.004}};
+  for (int k = 0; k < 6; ++k) strands.push_back({0.06, -0.03 + 0.012 * k, 0.002, 0.09, -0.03 + 0.012 * k, 0.002, 0.004});
+  const auto atlas = small_atlas(dir, np::test::make_clip(strands));
+  const double extent = atlas.manifest.extent_m;
+  REQUIRE(extent > 0.3);
+  const cv::Mat img = np::render::composite_frame(atlas, 0, 0.2);
+  const double rim_px = 32.0 * 0.2 / extent;  // the pan's radius in preview pixels
+  const cv::Vec3b floor(58, 60, 64), outside(22, 22, 24);
+  CHECK(img.at<cv::Vec3b>(4, 32) == outside);  // beyond the rim above the pan's centre
+  CHECK(img.at<cv::Vec3b>(static_cast<int>(32 - rim_px + 3), 32) == floor);
+  CHECK(img.at<cv::Vec3b>(static_cast<int>(32 - rim_px - 3), 32) == outside);
+  // Without a pan size the pan fills the image, as for atlases whose extent is the pan.
+  CHECK(np::render::composite_frame(atlas, 0).at<cv::Vec3b>(4, 32) == floor);
+}
+
 TEST_CASE("write_preview writes a video (or says why not) and a contact sheet", "[render][preview]") {
   np::test::TempDir dir("preview");
   const auto atlas = small_atlas(dir, np::test::make_stirred_clip(6, 6, 20, 10));
