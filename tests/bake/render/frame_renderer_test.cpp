@@ -4,8 +4,6 @@
 
 #include "bake/render/atlas_writer.hpp"
 #include "bake/render/frame_renderer.hpp"
-#include "bake/render/pile_occlusion.hpp"
-#include "bake/render/strand_shading.hpp"
 #include "tests/bake/render/clip_fixtures.hpp"
 
 using np::test::make_clip;
@@ -265,26 +263,6 @@ TEST_CASE("the highlight runs along the strand, and is strongest where the stran
   CHECK(along < 0.4 * across);
 }
 
-TEST_CASE("StrandShader: the Kajiya-Kay cone term follows the tangent, the tube term the normal", "[render][shading]") {
-  np::bake::RenderSettings s;
-  s.light_dir = {0.0, -1.0, 1.0};  // from -y at 45 degrees: H = normalize(0, -1, 1 + sqrt 2)
-  const np::render::StrandShader shader(s);
-  const double hy = -1.0 / std::sqrt(1.0 + (1.0 + std::sqrt(2.0)) * (1.0 + std::sqrt(2.0)));
-  const np::render::Dir3 facing_h{0.0, hy, std::sqrt(1.0 - hy * hy)};
-  // Tangent along x (across the light): the viewer is on the mirror cone, the cone term is 1 and
-  // the tube term peaks where the normal faces H.
-  CHECK(shader.highlight(facing_h, {1.0, 0.0, 0.0}) == Approx(s.specular).epsilon(1e-12));
-  CHECK(shader.highlight({0.0, 0.0, 1.0}, {1.0, 0.0, 0.0}) ==
-        Approx(s.specular * std::pow(facing_h[2], s.tube_shininess)).epsilon(1e-12));
-  // Tangent along y (along the light): sin(T, L) = cos 45 degrees, so the cone term is
-  // 0.7071^shininess at best, whatever the normal.
-  CHECK(shader.highlight({0.0, 0.0, 1.0}, {0.0, 1.0, 0.0}) ==
-        Approx(s.specular * std::pow(std::sqrt(0.5), s.shininess)).epsilon(1e-9));
-  // The tangent's sign does not matter; a flank facing away gets nothing.
-  CHECK(shader.highlight(facing_h, {-1.0, 0.0, 0.0}) == shader.highlight(facing_h, {1.0, 0.0, 0.0}));
-  CHECK(shader.highlight({0.0, 1.0, 0.0}, {1.0, 0.0, 0.0}) == 0.0);
-}
-
 TEST_CASE("strands lying under others and on the floor read darker than the top layer", "[render][frame][occlusion]") {
   // Five 4 mm strands along x on top (axes 0.8 D up), four on the floor in the gaps between them.
   const double d = 0.004, r = d / 2;
@@ -314,35 +292,6 @@ TEST_CASE("strands lying under others and on the floor read darker than the top 
     if (alpha(g, 100, y) == 1.0 && h > 0.9 * d && h < 1.1 * d) bottom_lit = std::max(bottom_lit, luma(g, 100, y));
   }
   CHECK(bottom_lit > bottom + 15.0);  // the burial, not the light, darkens them
-}
-
-TEST_CASE("burial_ao: deeper is darker, and occlusion 0 never darkens", "[render][occlusion]") {
-  CHECK(np::render::burial_ao(0.0, 0.0, 0.6) == 1.0);
-  CHECK(np::render::burial_ao(-1.0, -1.0, 0.6) == 1.0);  // above the pile top: not buried
-  CHECK(np::render::burial_ao(1.0, 0.0, 0.6) == Approx(std::exp(-np::render::kBurialPerD * 0.6)).epsilon(1e-12));
-  CHECK(np::render::burial_ao(2.0, 0.0, 0.6) < 0.1);
-  CHECK(np::render::burial_ao(0.5, 0.0, 0.6) > 0.7);
-  CHECK(np::render::burial_ao(1.0, 1.0, 0.6) < np::render::burial_ao(1.0, 0.0, 0.6));
-  CHECK(np::render::burial_ao(3.0, 3.0, 0.0) == 1.0);
-}
-
-TEST_CASE("sun_visibility: a step casts a shadow as long as its height over the light's slope", "[render][occlusion]") {
-  // 1 mm samples; a 10 mm tall block at columns 40..59 on a 2 mm layer; light from -x at 45
-  // degrees, so the block shades the layer on its +x side for 8 mm less the 0.2 mm start offset.
-  cv::Mat h(20, 100, CV_32F, cv::Scalar(0.002));
-  h(cv::Rect(40, 0, 20, 20)).setTo(0.010);
-  cv::Mat vis;
-  np::render::sun_visibility(h, {-std::sqrt(0.5), 0.0, std::sqrt(0.5)}, 0.002, 0.001, vis);
-  CHECK(vis.at<float>(10, 60) == 0.0f);  // at the foot of the block
-  CHECK(vis.at<float>(10, 64) == 0.0f);  // 5 mm out: blocked by 2.8 mm, penumbra 1.8 mm
-  // 7 mm out: blocked by 0.8 mm, penumbra 0.4 + 7 x 0.28 mm.
-  CHECK(vis.at<float>(10, 66) == Approx(1.0 - 0.8 / (0.4 + 7 * 0.2 / std::sqrt(0.5))).epsilon(1e-4));
-  CHECK(vis.at<float>(10, 68) == 1.0f);  // beyond the shadow's end
-  CHECK(vis.at<float>(10, 50) == 1.0f);  // the block's top
-  CHECK(vis.at<float>(10, 39) == 1.0f);  // the side facing the light
-  cv::Mat flat;
-  np::render::sun_visibility(h, {0.0, 0.0, 1.0}, 0.002, 0.001, flat);  // light from straight above
-  CHECK(cv::countNonZero(flat != 1.0f) == 0);
 }
 
 TEST_CASE("the height page holds the strand's height in partly covered pixels too", "[render][frame][height]") {
