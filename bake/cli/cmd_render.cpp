@@ -28,8 +28,14 @@ void add_render_command(CLI::App& app, CommonOptions& common, CommandTable& tabl
       ->capture_default_str();
   sub->add_option("--preview", job->preview,
                   "Also write a preview video here (H.264 where OpenCV can encode it) and a contact sheet PNG next to it");
+  sub->add_option("--first-frame", job->first_frame, "First clip frame to render (e.g. to ship only the settled end of a clip)")
+      ->capture_default_str();
+  auto frame_count = std::make_shared<int>(0);
+  CLI::Option* frame_count_opt =
+      sub->add_option("--frame-count", *frame_count, "Frames to render from --first-frame (default: to the clip's end)");
   add_common_options(*sub, common);
-  table[sub] = [job, &common, frame_size, supersample, frame_size_opt, supersample_opt] {
+  table[sub] = [job, &common, frame_size, supersample, frame_size_opt, supersample_opt, frame_count, frame_count_opt] {
+    if (frame_count_opt->count() > 0) job->frame_count = *frame_count;
     if (frame_size_opt->count() > 0) job->frame_size_px = *frame_size;
     if (supersample_opt->count() > 0) job->supersample = *supersample;
     render::run_render(*job, common.progress_mode(), common.quiet, std::cout);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <thread>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +20,37 @@ namespace fs = std::filesystem;
 
 namespace np::render {
 namespace {
+
+// Drops the clip frames outside [first_frame, first_frame + frame_count) (checked against the clip).
+void keep_frames(clip::Clip& c, const RenderJob& job) {
+  const int total = c.frame_count();
+  const int first = job.first_frame;
+  const int count = job.frame_count.value_or(total - first);
+  if (first < 0 || first >= total) {
+    fail_input(job.clip, "--first-frame", std::to_string(first) + " is outside the clip's frames 0.." + std::to_string(total - 1),
+               "pick a frame the clip has");
+  }
+  if (count < 1 || first + count > total) {
+    fail_input(job.clip, "--frame-count", std::to_string(count) + " frames from frame " + std::to_string(first) +
+                                              " run past the clip's " + std::to_string(total),
+               "use at most " + std::to_string(total - first));
+  }
+  if (first == 0 && count == total) return;
+  const auto cut = [&](auto& v, std::size_t per_frame) {
+    using V = std::remove_reference_t<decltype(v)>;
+    v = V(v.begin() + static_cast<std::ptrdiff_t>(per_frame * first), v.begin() + static_cast<std::ptrdiff_t>(per_frame * (first + count)));
+  };
+  const auto per = [total](const auto& v) { return v.size() / static_cast<std::size_t>(total); };
+  cut(c.positions, per(c.positions));
+  cut(c.tools, per(c.tools));
+  cut(c.centroid, per(c.centroid));
+  cut(c.stats.contacts, per(c.stats.contacts));
+  cut(c.stats.kinetic_energy, per(c.stats.kinetic_energy));
+  cut(c.stats.max_strain, per(c.stats.max_strain));
+  cut(c.stats.interpenetrations, per(c.stats.interpenetrations));
+  cut(c.time_s, 1);
+}
+
 
 void check_frame_size(int px) {
   if (px <= 0 || px % 2 != 0) {
@@ -47,10 +79,11 @@ RenderReport run_render(const RenderJob& job, ProgressMode progress, bool quiet,
   const fs::path out = check_atlas_output(job.out);
   if (!job.preview.empty()) require_writable_parent(fs::absolute(job.preview));
 
-  const clip::Clip clip = clip::read_clip(job.clip);
+  clip::Clip clip = clip::read_clip(job.clip);
   if (clip.frame_count() == 0) {
     fail_input(job.clip, "/frames/time_s", "the clip has no frames", "bake it again with a positive scene.duration_s");
   }
+  keep_frames(clip, job);
   Diagnostics diag;
   const bake::RenderSettings settings = bake::render_settings_from_scene_text(clip.scene_yaml, job.clip, diag);
   if (!diag.empty()) {

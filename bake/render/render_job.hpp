@@ -28,6 +28,8 @@ struct RenderJob {
   int threads = 0;          ///< 0: all hardware threads (output is identical for any value)
   std::string preview;      ///< preview video path; "" for none
   int png_compression = 3;  ///< zlib level of the PNG pages, 0..9 (9: smallest files, slowest)
+  int first_frame = 0;      ///< first clip frame to render (a shipped atlas may take a part of a clip)
+  std::optional<int> frame_count;  ///< frames to render from first_frame; absent: to the clip's end
 };
 
 /// What a finished job produced.

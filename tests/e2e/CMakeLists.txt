@@ -7,10 +7,16 @@ np_add_test(np_e2e_simulate_tests
   LIBS np_clip hdf5::hdf5 nlohmann_json::nlohmann_json)
 add_dependencies(np_e2e_simulate_tests bake)
 
+# configs/serving.yaml (issue 16): bake validate accepts it; the portion it promises. No bake.
+np_add_test(np_e2e_serving_scene_tests
+  SOURCES serving_scene_test.cpp
+  LIBS np_scene)
+add_dependencies(np_e2e_serving_scene_tests bake)
+
 # bake render / info / run (render)
 np_add_test(np_e2e_render_tests
   SOURCES render_cli_test.cpp
-  LIBS np_clip np_atlas nlohmann_json::nlohmann_json opencv_core opencv_videoio)
+  LIBS np_clip np_atlas np_atlas_images nlohmann_json::nlohmann_json opencv_core opencv_videoio)
 add_dependencies(np_e2e_render_tests bake)
 
 # player (player-app): headless replays on the tests' tiny atlas

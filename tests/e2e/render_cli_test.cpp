@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "atlas/manifest_images.hpp"
 #include "atlas/manifest_io.hpp"
 #include "bake/clip/clip_io.hpp"
 #include "tests/bake/render/clip_fixtures.hpp"
@@ -92,6 +93,27 @@ TEST_CASE("bake render --frame-size overrides the scene and --progress json prin
     }
   }
   CHECK(done == 1);
+}
+
+TEST_CASE("bake render --first-frame/--frame-count render a part of the clip; a range past its end is exit 2", "[e2e][render]") {
+  np::test::TempDir dir("e2e-render");
+  const fs::path clip = write_small_clip(dir);
+  const auto part = run_command({bake(), "render", clip.string(), "-o", (dir / "part").string(), "--first-frame", "8",
+                                 "--frame-count", "3", "--progress", "none"});
+  INFO(part.err);
+  REQUIRE(part.exit_code == 0);
+  const np::atlas::Manifest m = np::atlas::load_manifest(dir / "part");
+  CHECK(m.frame_count == 3);
+  // The part's first frame is the clip's frame 8: the same pixels as the whole render's frame 8.
+  REQUIRE(run_command({bake(), "render", clip.string(), "-o", (dir / "whole").string(), "-q"}).exit_code == 0);
+  const np::atlas::LoadedAtlas a = np::atlas::load_atlas(dir / "part"), b = np::atlas::load_atlas(dir / "whole");
+  CHECK(np::atlas::copy_frame(a, 0).color == np::atlas::copy_frame(b, 8).color);
+  const auto past = run_command({bake(), "render", clip.string(), "-o", (dir / "bad").string(), "--first-frame", "10",
+                                 "--frame-count", "3"});
+  CHECK(past.exit_code == 2);
+  CHECK(one_line(past.err));
+  CHECK(past.err.find("--frame-count") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "bad"));
 }
 
 TEST_CASE("bake info summarises clips and atlases, as text and as JSON", "[e2e][render][info]") {
