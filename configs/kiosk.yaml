@@ -43,8 +43,8 @@ kiosk:
 view:                               # linear RGB in [0, 1]
   background: [0.09, 0.10, 0.13]
   food_base: [0.80, 0.62, 0.30]
-  pan_floor: [0.17, 0.17, 0.18]
-  pan_wall: [0.26, 0.26, 0.28]
+  pan_floor: [0.20, 0.20, 0.21]
+  pan_wall: [0.30, 0.30, 0.32]
 
 # --- model: the solid-group heightfield model (SPEC B) and noodle clock (SPEC C2-C4) ---
 model:

@@ -54,8 +54,8 @@ struct KioskConfig {
 struct ViewColors {
   Eigen::Vector3f background{0.09f, 0.10f, 0.13f};
   Eigen::Vector3f food_base{0.80f, 0.62f, 0.30f};
-  Eigen::Vector3f pan_floor{0.17f, 0.17f, 0.18f};
-  Eigen::Vector3f pan_wall{0.26f, 0.26f, 0.28f};
+  Eigen::Vector3f pan_floor{0.20f, 0.20f, 0.21f};
+  Eigen::Vector3f pan_wall{0.30f, 0.30f, 0.32f};
 };
 
 /// Everything but the model.

@@ -31,8 +31,8 @@ struct RenderSettings {
   CameraSettings camera;
   Eigen::Vector3f background = {0.09f, 0.10f, 0.13f};
   Eigen::Vector3f food_base = {0.80f, 0.62f, 0.30f};   ///< the food's colour when no atlas is loaded
-  Eigen::Vector3f pan_floor = {0.17f, 0.17f, 0.18f};   ///< seasoned steel
-  Eigen::Vector3f pan_wall = {0.26f, 0.26f, 0.28f};
+  Eigen::Vector3f pan_floor = {0.20f, 0.20f, 0.21f};   ///< seasoned steel
+  Eigen::Vector3f pan_wall = {0.30f, 0.30f, 0.32f};
   Eigen::Vector3f piece = {0.72f, 0.61f, 0.38f};       ///< spilled pieces of noodle
   Eigen::Vector3f gap = {0.045f, 0.040f, 0.035f};      ///< deep gaps in the pile: the pan in its shadow
   Eigen::Vector3f spatula = {0.75f, 0.76f, 0.80f};

@@ -118,24 +118,16 @@ float depth_at(vec2 st, float top_m) {
   return clamp(top_m - h, 0.0, u_relief_m);
 }
 
-// Parallax occlusion: walk the view ray down into the baked pile until it meets a strand, so
-// strands hide the gaps beside them at the camera's angle and under a tilt.
+// Parallax mapping on the baked pile: two fixed-point iterations of "where does the view ray
+// meet the pile", so strands shift less than the gaps beside them and cover them at the camera's
+// angle and under a tilt. Iterating (rather than marching in fixed steps) keeps the picture free
+// of the layered streaks a few-step march leaves.
 vec2 relief_hit(vec2 st0, vec2 par) {
   float top_m = textureLod(u_height_map, vec3(st0, u_layer0), u_ref_lod).r * u_height_unit_m + 0.0015;
-  const int kSteps = 4;
-  float dstep = u_relief_m / float(kSteps);
-  vec2 prev_st = st0;
-  float prev_gap = depth_at(st0, top_m);
-  if (prev_gap <= 0.0) return st0;
-  for (int k = 1; k <= kSteps; ++k) {
-    float ray = dstep * float(k);
-    vec2 st = st0 + par * ray;
-    float gap = depth_at(st, top_m) - ray;
-    if (gap <= 0.0) return mix(prev_st, st, prev_gap / max(prev_gap - gap, 1e-6));
-    prev_st = st;
-    prev_gap = gap;
-  }
-  return prev_st;
+  float d = depth_at(st0, top_m);
+  d = 0.5 * (d + depth_at(st0 + par * d, top_m));
+  d = 0.5 * (d + depth_at(st0 + par * d, top_m));
+  return st0 + par * d;
 }
 
 vec4 frame_color(sampler2DArray tex, vec2 st) {
