@@ -3,7 +3,7 @@
 /// Draws one frame of the pan: the pan (dark metal, tilted with the pan's orientation); the food
 /// as one fine disc mesh displaced by the heightfield (smooth B-spline filtering, so its outline
 /// and relief follow the model at sub-cell scale), textured with the current atlas frame through
-/// parallax occlusion mapping on the atlas height page, over a lower layer of the same frame so
+/// parallax mapping on the atlas height page, over a lower layer of the same frame so
 /// gaps between strands show strands below; the food's shadow on the pan and on itself; spilled
 /// food as short pieces of noodle; the spatula; and an optional notice line. OpenGL 3.3 core;
 /// buffers and textures are sized once and updated in place.
