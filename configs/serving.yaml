@@ -18,7 +18,8 @@
 #   solver.iterations 1 / 2 -> max strain 5 % / 2.6 % for 10 % more CPU time (2 kept);
 #   placement: long noodles pack only about 2 to a layer, so the serving starts as a column
 #     that is poured into the pan: 0.6 m tall with radius_fraction 1.0, 1.0 m with 0.8. It
-#     lands within 0.43 s (frame 12) and is a settled, stirred pile from then on.
+#     lands within 0.43 s (frame 12) and is a settled, stirred pile from then on; for an
+#     atlas without the pour, `bake render clip.h5 -o atlas --first-frame 12`.
 # Result (this file): ratio 0.69 (median 0.76, none above 0.94), 21 deg per joint (31 deg
 # between segments 2.1 cm apart), 15 deg per joint seen from above; it stays curved (ratio
 # 0.75 at 0.5 s, 0.69 at 4 s and at 8 s); pile 6 mm deep on average, 23 mm at most; 0
