@@ -95,6 +95,44 @@ TEST_CASE("look: strands cover at least 90 % of the food with a dense atlas, lev
   CHECK(tilted.base_only_px == 0);  // no pixel of the food shows the base colour alone
 }
 
+TEST_CASE("look: with the shipped atlas strands cover at least 90 % of the food at 1280x720, level and tilted", "[view][gl][look]") {
+  const atlas::LoadedAtlas shipped = atlas::load_atlas(test::source_dir() / "data" / "atlas");
+  auto gl = view::create_headless_context({1280, 720});
+  const view::AtlasTexture texture(shipped);
+  food::ModelConfig cfg;
+  const food::Model model = food::compile_model(cfg);
+  food::State state = food::initial_state(model);
+  view::Renderer renderer(model, &texture, view::RenderSettings{});
+  renderer.set_mask_mode(true);
+  const auto measure = [&](const Eigen::Quaterniond& q, double frame) {
+    view::FrameView fv;
+    fv.model = &model;
+    fv.state = &state;
+    fv.orientation = q;
+    fv.clock_frame = frame;
+    renderer.prepare(fv);
+    renderer.draw(fv, gl->framebuffer(), 1280, 720);
+    gl->present();
+    std::vector<std::uint8_t> px;
+    gl->read_pixels(px);
+    return test::measure_mask(px, 1280, 720);
+  };
+  const test::MaskStats level = measure(Eigen::Quaterniond::Identity(), 0.0);
+  INFO("level: " << level.food_px << " food px, strand share " << level.strand_share);
+  REQUIRE(level.food_px > 100000);
+  CHECK(level.strand_share >= 0.90);
+  // Tilted 20 degrees to the left for 1.5 s: the food piles against the wall.
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(-20.0 * std::numbers::pi / 180.0, Eigen::Vector3d::UnitY()));
+  food::Scratch scratch = food::make_scratch(model);
+  food::Stats stats;
+  food::PanMotion motion;
+  motion.orientation = q;
+  for (int k = 0; k < 90; ++k) food::step(model, state, scratch, stats, motion, food::SpatulaInput{});
+  const test::MaskStats tilted = measure(q, 0.5 * (texture.frame_count() - 1));
+  INFO("tilted: " << tilted.food_px << " food px, strand share " << tilted.strand_share << ", base-only " << tilted.base_only_px);
+  CHECK(tilted.strand_share >= 0.90);
+}
+
 TEST_CASE("look: the food's outline is smooth at sub-cell scale, level and under a tilt", "[view][gl][look]") {
   LookScene s(dense_spec());
   oval_pile(s.model, s.state);
