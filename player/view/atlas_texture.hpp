@@ -2,8 +2,8 @@
 /// \file atlas_texture.hpp
 /// The baked noodle animation on the GPU: every frame of every page uploaded once, at start-up,
 /// into two 2-D texture arrays (layer = frame): colour RGBA8 (straight alpha = coverage) and the
-/// pile height R16 with mipmaps (the view's relief mapping reads its local mean from a coarse
-/// level). Normal pages are not uploaded: the baked colour already carries the strands' shading,
+/// relief RG16: the height page (R) and its mean over about a centimetre (G), the local pile top
+/// the view's parallax mapping measures depth from. Normal pages are not uploaded: the baked colour already carries the strands' shading,
 /// and the view relights it from the heightfield's own normals. Sampling outside a frame returns transparent (clamp to a
 /// zero border); `mirrored_sampler` reads the same textures mirrored instead, for lookups that
 /// must always find strands.
@@ -22,6 +22,7 @@ class AtlasTexture {
   AtlasTexture& operator=(const AtlasTexture&) = delete;
 
   unsigned color() const { return color_; }
+  /// The relief array: R = height page, G = its local mean (normalised 16-bit).
   unsigned height() const { return height_; }
   /// A sampler object that repeats frames mirrored (bind it to a unit with color()).
   unsigned mirrored_sampler() const { return mirrored_; }

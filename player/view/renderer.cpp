@@ -313,9 +313,6 @@ void Renderer::bind_atlas(const FrameView& frame) {
   p.set("u_layer1", static_cast<float>(std::min(f0 + 1, last)));
   p.set("u_blend", static_cast<float>(f - f0));
   p.set("u_height_unit_m", static_cast<float>(atlas_->height_unit_m()));
-  // The local pile top is the mean over about a centimetre of the frame.
-  const double texels_per_cm = 0.01 * atlas_->frame_size_px() / atlas_->extent_m();
-  p.set("u_ref_lod", static_cast<float>(std::max(0.0, std::log2(std::max(1.0, texels_per_cm)))));
   const std::pair<Unit, unsigned> units[] = {
       {kColorUnit, atlas_->color()}, {kHeightMapUnit, atlas_->height()}, {kDeepUnit, atlas_->color()}};
   for (const auto& [unit, tex] : units) {

@@ -82,7 +82,7 @@ void main() {
 
 const char* const kFoodFragment = "#version 330 core\n" NP_COMMON R"(
 uniform sampler2DArray u_color;       // baked frames: sRGB colour, straight alpha = coverage
-uniform sampler2DArray u_height_map;  // pile height above the floor, normalised 16-bit
+uniform sampler2DArray u_height_map;  // pile height above the floor (R) and its local mean (G), normalised 16-bit
 uniform sampler2DArray u_deep;        // u_color again, mirrored-repeat: the pile's lower layer
 uniform int u_has_atlas;
 uniform float u_layer0;
@@ -91,7 +91,6 @@ uniform float u_blend;
 uniform float u_height_unit_m;  // metres per normalised height
 uniform float u_extent;
 uniform float u_relief_m;       // deepest a gap between strands appears
-uniform float u_ref_lod;        // mip level whose mean stands for the local pile top
 uniform vec3 u_eye_pan;
 uniform vec3 u_light_pan;
 uniform vec3 u_base;            // food colour without an atlas
@@ -118,14 +117,14 @@ float depth_at(vec2 st, float top_m) {
   return clamp(top_m - h, 0.0, u_relief_m);
 }
 
-// Parallax mapping on the baked pile: two fixed-point iterations of "where does the view ray
-// meet the pile", so strands shift less than the gaps beside them and cover them at the camera's
-// angle and under a tilt. Iterating (rather than marching in fixed steps) keeps the picture free
-// of the layered streaks a few-step march leaves.
+// Parallax mapping on the baked pile: one fixed-point iteration of "where does the view ray meet
+// the pile", so strands shift less than the gaps beside them and cover them at the camera's angle
+// and under a tilt. Iterating (rather than marching in fixed steps) keeps the picture free of the
+// layered streaks a few-step march leaves; each further height read cost llvmpipe ~3 ms a frame.
 vec2 relief_hit(vec2 st0, vec2 par) {
-  float top_m = textureLod(u_height_map, vec3(st0, u_layer0), u_ref_lod).r * u_height_unit_m + 0.0015;
-  float d = depth_at(st0, top_m);
-  d = 0.5 * (d + depth_at(st0 + par * d, top_m));
+  vec2 here = texture(u_height_map, vec3(st0, u_layer0)).rg * u_height_unit_m;
+  float top_m = here.g + 0.0015;
+  float d = clamp(top_m - here.r, 0.0, u_relief_m);
   d = 0.5 * (d + depth_at(st0 + par * d, top_m));
   return st0 + par * d;
 }
