@@ -40,9 +40,9 @@ kiosk:
   attract_trace: ../data/traces/stir.trace
   reset_key: r                      # keyboard reset
   reset_button: home                # Wii Remote reset
-view:                               # linear RGB in [0, 1]
+view:                               # display RGB in [0, 1]
   background: [0.09, 0.10, 0.13]
-  food_base: [0.80, 0.62, 0.30]
+  food_base: [0.80, 0.62, 0.30]     # the food only when no atlas is loaded
   pan_floor: [0.20, 0.20, 0.21]
   pan_wall: [0.30, 0.30, 0.32]
 

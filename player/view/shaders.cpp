@@ -15,8 +15,9 @@ namespace np::view::shaders {
   "  vec3 h = normalize(l + v);\n"                                                     \
   "  float diff = max(dot(n, l), 0.0);\n"                                              \
   "  float nh = max(dot(n, h), 0.0);\n"                                                \
-  "  float fres = pow(1.0 - max(dot(n, v), 0.0), 5.0);\n"                              \
-  "  float spec = 0.10 * pow(nh, 12.0) + 0.55 * pow(nh, 180.0);\n"                     \
+  "  float f1 = 1.0 - max(dot(n, v), 0.0);\n"                                           \
+  "  float fres = f1 * f1 * f1 * f1 * f1;\n"                                           \
+  "  float spec = 0.10 * exp2(-17.3 * (1.0 - nh)) + 0.55 * exp2(-260.0 * (1.0 - nh));\n" \
   "  return albedo * (0.30 * (0.4 + 0.6 * shade) + 0.70 * diff * shade) + vec3(spec * shade + 0.08 * fres);\n" \
   "}\n"
 
@@ -27,6 +28,8 @@ uniform mat4 u_view_proj;
 uniform mat3 u_normal_matrix;
 uniform sampler2D u_surface;  // per grid point: height (m), normal x, normal y, 1 (RGBA32F)
 uniform sampler2D u_offsets;  // texture-sliding offset T_IJ at quad centres, m (RG32F)
+uniform sampler2D u_light;    // light past the pile (1) or its shadow (0), over the grid's square
+uniform float u_light_side;   // side of that square, m
 uniform vec2 u_grid_origin;
 uniform float u_grid_h;
 uniform vec2 u_anim_offset;
@@ -39,6 +42,7 @@ out vec3 v_pan;
 out vec2 v_uv;
 out float v_height;
 out float v_contact;  // darkening of the pan next to and under the food
+out float v_sun;      // 1 lit, 0 in the pile's shadow (the light grid is as fine as the mesh)
 
 // Cubic B-spline of the grid from four bilinear fetches: smooth (C2) across cells, so neither
 // the surface nor the food's outline shows the grid, and never above the cells' heights.
@@ -66,6 +70,7 @@ void main() {
   float z = s.x;
   vec3 n = vec3(s.y, s.z, sqrt(max(0.0, 1.0 - s.y * s.y - s.z * s.z)));
   v_contact = 1.0 - 0.55 * smoothstep(0.0, 2.0 * u_coverage.y, z);
+  v_sun = texture(u_light, (a_xy - u_grid_origin) / u_light_side).r;
   // Offsets blended between quads (bilinear at quad centres) keep long strands whole.
   vec2 t = texture(u_offsets, (a_xy - u_grid_origin) / u_grid_h / vec2(textureSize(u_offsets, 0))).rg;
   v_uv = (a_xy - t - u_anim_offset) / u_extent + 0.5;
@@ -100,9 +105,6 @@ uniform float u_deep_shade;     // how much darker the lower layer is than the t
 uniform float u_relight_ambient;
 uniform vec2 u_coverage;
 uniform mat3 u_normal_matrix;
-uniform sampler2D u_light;  // light past the pile (1) or its shadow (0), over the grid's square
-uniform vec2 u_grid_origin;
-uniform float u_light_side;  // side of that square, m
 in vec3 v_world;
 in vec3 v_normal;
 in vec3 v_normal_pan;
@@ -110,6 +112,7 @@ in vec3 v_pan;
 in vec2 v_uv;
 in float v_height;
 in float v_contact;
+in float v_sun;
 out vec4 o_color;
 
 float depth_at(vec2 st, float top_m) {
@@ -152,7 +155,7 @@ void main() {
   vec3 view_pan = normalize(u_eye_pan - v_pan);
   vec3 n_pan = normalize(v_normal_pan);
   float env = smoothstep(u_coverage.x, u_coverage.y, v_height);
-  float sun = texture(u_light, (v_pan.xy - u_grid_origin) / u_light_side).r;
+  float sun = v_sun;
   // The pan under and around the food is flat: the heightfield's slope belongs to the food.
   vec3 floor_n = normalize(u_normal_matrix * vec3(0.0, 0.0, 1.0));
   vec3 floor_rgb = metal(u_floor, floor_n, v_world, sun) * mix(1.0, v_contact, 1.0 - env);
