@@ -68,12 +68,8 @@ TraceLook measure_trace(const np::atlas::LoadedAtlas& atlas, const np::view::Atl
     source.poll(k * trace.dt_s, events);
     const np::input::FrameInput& in = driver.advance(events, k * trace.dt_s, trace.dt_s);
     if (k % 10 != 0) continue;
-    np::view::FrameView fv;
-    fv.model = &model;
-    fv.state = &driver.state();
-    fv.orientation = in.motion.orientation;
-    fv.spatula = driver.spatula();
-    fv.clock_frame = np::food::clock_frame(driver.state());
+    const np::view::FrameView fv{&model, &driver.state(), in.motion.orientation, driver.spatula(),
+                                 np::food::clock_frame(driver.state())};
     renderer.prepare(fv);
     renderer.draw(fv, gl.framebuffer(), kWidth, kHeight);
     gl.present();

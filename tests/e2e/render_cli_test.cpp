@@ -95,7 +95,7 @@ TEST_CASE("bake render --frame-size overrides the scene and --progress json prin
   CHECK(done == 1);
 }
 
-TEST_CASE("bake render --first-frame/--frame-count render a part of the clip; a range past its end is exit 2", "[e2e][render]") {
+TEST_CASE("bake render --first-frame and --frame-count render a part of the clip, a range past its end is exit 2", "[e2e][render]") {
   np::test::TempDir dir("e2e-render");
   const fs::path clip = write_small_clip(dir);
   const auto part = run_command({bake(), "render", clip.string(), "-o", (dir / "part").string(), "--first-frame", "8",

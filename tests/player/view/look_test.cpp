@@ -43,10 +43,7 @@ struct LookScene {
   }
 
   std::vector<std::uint8_t> render(bool mask, const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
-    view::FrameView fv;
-    fv.model = &model;
-    fv.state = &state;
-    fv.orientation = q;
+    const view::FrameView fv{&model, &state, q, {}, 0.0};
     renderer->set_mask_mode(mask);
     renderer->prepare(fv);
     renderer->draw(fv, gl->framebuffer(), kW, kH);
@@ -105,11 +102,7 @@ TEST_CASE("look: with the shipped atlas strands cover at least 90 % of the food 
   view::Renderer renderer(model, &texture, view::RenderSettings{});
   renderer.set_mask_mode(true);
   const auto measure = [&](const Eigen::Quaterniond& q, double frame) {
-    view::FrameView fv;
-    fv.model = &model;
-    fv.state = &state;
-    fv.orientation = q;
-    fv.clock_frame = frame;
+    const view::FrameView fv{&model, &state, q, {}, frame};
     renderer.prepare(fv);
     renderer.draw(fv, gl->framebuffer(), 1280, 720);
     gl->present();
