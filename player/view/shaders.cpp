@@ -142,7 +142,8 @@ vec2 deep_coords(vec2 st0, vec2 par) {
   return vec2(0.5) + turn * (st0 - vec2(0.5)) + par * u_relief_m;
 }
 
-// Baked colour relit for the pan's tilt and the surface's slope (1 on a level, flat pile).
+// Baked colour relit for the pan's tilt and the surface's slope (1 on a level, flat pile); the
+// atlas does not record its light, so this assumes the bake's default render.light_dir.
 float relight(vec3 n_pan) {
   vec3 l = normalize(u_light_pan);
   float now = u_relight_ambient + (1.0 - u_relight_ambient) * max(dot(n_pan, l), 0.0);
