@@ -70,7 +70,6 @@ AtlasTexture::AtlasTexture(const atlas::LoadedAtlas& atlas) {
   extent_m_ = m.extent_m;
   color_ = make_array(GL_RGBA8, m.frame_width_px, m.frame_height_px, m.frame_count);
   height_ = make_array(GL_RG16, m.frame_width_px, m.frame_height_px, m.frame_count);
-  frame_px_ = m.frame_width_px;
   height_unit_m_ = 65535.0 * m.height_scale_m;
 
   // Upload each frame straight out of its page: the unpack state selects the frame's rectangle.

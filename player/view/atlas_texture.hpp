@@ -28,8 +28,6 @@ class AtlasTexture {
   unsigned mirrored_sampler() const { return mirrored_; }
   /// Metres per unit of a sampled (normalised) height: 65535 x the manifest's height_scale_m.
   double height_unit_m() const { return height_unit_m_; }
-  /// Frame side in texels.
-  int frame_size_px() const { return frame_px_; }
   int frame_count() const { return frame_count_; }
   /// Side of the square a frame covers on the pan floor, m.
   double extent_m() const { return extent_m_; }
@@ -41,7 +39,6 @@ class AtlasTexture {
   unsigned height_ = 0;
   unsigned mirrored_ = 0;
   int frame_count_ = 0;
-  int frame_px_ = 0;
   double height_unit_m_ = 0.0;
   double extent_m_ = 0.0;
   std::size_t bytes_ = 0;
