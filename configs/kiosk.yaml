@@ -45,6 +45,7 @@ view:                               # display RGB in [0, 1]
   food_base: [0.80, 0.62, 0.30]     # the food only when no atlas is loaded
   pan_floor: [0.20, 0.20, 0.21]
   pan_wall: [0.30, 0.30, 0.32]
+  render_scale: 1.0                 # draw the scene at this fraction of the frame, then scale up (0.25..1; < 1 on software GL)
 
 # --- model: the solid-group heightfield model (SPEC B) and noodle clock (SPEC C2-C4) ---
 model:

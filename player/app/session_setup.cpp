@@ -78,6 +78,7 @@ Session set_up_session(const PlayerOptions& o) {
   s.render.food_base = s.app.colors.food_base;
   s.render.pan_floor = s.app.colors.pan_floor;
   s.render.pan_wall = s.app.colors.pan_wall;
+  s.render.render_scale = static_cast<float>(s.app.colors.render_scale);
   return s;
 }
 

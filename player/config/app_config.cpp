@@ -114,6 +114,7 @@ void read_view(yaml::MapReader r, ViewColors& v) {
   v.food_base = color(r, "food_base", v.food_base);
   v.pan_floor = color(r, "pan_floor", v.pan_floor);
   v.pan_wall = color(r, "pan_wall", v.pan_wall);
+  v.render_scale = r.number("render_scale", v.render_scale, yaml::Range::between(0.25, 1.0));
   r.finish();
 }
 

@@ -56,6 +56,9 @@ struct ViewColors {
   Eigen::Vector3f food_base{0.80f, 0.62f, 0.30f};
   Eigen::Vector3f pan_floor{0.20f, 0.20f, 0.21f};
   Eigen::Vector3f pan_wall{0.30f, 0.30f, 0.32f};
+  /// The 3-D scene is drawn at this fraction of the output's size and scaled up (a knob for
+  /// kiosks on a software renderer, whose cost follows the pixel count), in [0.25, 1].
+  double render_scale = 1.0;
 };
 
 /// Everything but the model.

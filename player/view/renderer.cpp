@@ -139,6 +139,36 @@ Renderer::~Renderer() {
   glDeleteBuffers(5, bufs);
   glDeleteTextures(3, texs);
   if (overlay_tex_ != 0) glDeleteTextures(1, &overlay_tex_);
+  if (scaled_fbo_ != 0) {
+    glDeleteFramebuffers(1, &scaled_fbo_);
+    glDeleteRenderbuffers(1, &scaled_color_);
+    glDeleteRenderbuffers(1, &scaled_depth_);
+  }
+}
+
+unsigned Renderer::scene_target(unsigned framebuffer, int width_px, int height_px, int& scene_w, int& scene_h) {
+  scene_w = width_px;
+  scene_h = height_px;
+  if (settings_.render_scale >= 1.0f) return framebuffer;
+  scene_w = std::max(1, static_cast<int>(std::lround(width_px * settings_.render_scale)));
+  scene_h = std::max(1, static_cast<int>(std::lround(height_px * settings_.render_scale)));
+  if (scene_w == scaled_w_ && scene_h == scaled_h_) return scaled_fbo_;
+  // Sized on the first frame and whenever the output's size changes: not per frame.
+  if (scaled_fbo_ == 0) {
+    glGenFramebuffers(1, &scaled_fbo_);
+    glGenRenderbuffers(1, &scaled_color_);
+    glGenRenderbuffers(1, &scaled_depth_);
+  }
+  glBindRenderbuffer(GL_RENDERBUFFER, scaled_color_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, scene_w, scene_h);
+  glBindRenderbuffer(GL_RENDERBUFFER, scaled_depth_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, scene_w, scene_h);
+  glBindFramebuffer(GL_FRAMEBUFFER, scaled_fbo_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, scaled_color_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, scaled_depth_);
+  scaled_w_ = scene_w;
+  scaled_h_ = scene_h;
+  return scaled_fbo_;
 }
 
 void Renderer::build_food_mesh(double radius_m) {
@@ -230,13 +260,15 @@ void Renderer::prepare(const FrameView& frame) {
 }
 
 void Renderer::draw(const FrameView& frame, unsigned framebuffer, int width_px, int height_px) {
-  DrawContext c{Camera::make(settings_.camera, width_px, height_px), {}, frame.orientation.toRotationMatrix().cast<float>(),
+  int scene_w = width_px, scene_h = height_px;
+  const unsigned target = scene_target(framebuffer, width_px, height_px, scene_w, scene_h);
+  DrawContext c{Camera::make(settings_.camera, scene_w, scene_h), {}, frame.orientation.toRotationMatrix().cast<float>(),
                 Eigen::Matrix4f::Identity()};
   c.view_proj = c.cam.projection * c.cam.view;
   c.model.block<3, 3>(0, 0) = c.rot;
 
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-  glViewport(0, 0, width_px, height_px);
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
+  glViewport(0, 0, scene_w, scene_h);
   const Eigen::Vector3f bg = mask_mode_ ? Eigen::Vector3f::Zero() : settings_.background;
   glClearColor(bg.x(), bg.y(), bg.z(), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -251,6 +283,13 @@ void Renderer::draw(const FrameView& frame, unsigned framebuffer, int width_px, 
   glDrawArrays(GL_TRIANGLES, 0, wall_vertices_);
   if (!points_.empty()) draw_pieces(c);
   if (frame.spatula.active) draw_spatula(frame, c);
+  if (target != framebuffer) {  // scale the scene up to the output
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, target);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    glBlitFramebuffer(0, 0, scene_w, scene_h, 0, 0, width_px, height_px, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glViewport(0, 0, width_px, height_px);
+  }
   if (!notice_.empty() && !mask_mode_) draw_overlay(width_px, height_px);
   glBindVertexArray(0);
 }

@@ -43,6 +43,7 @@ struct RenderSettings {
   float deep_shade = 0.50f;         ///< brightness of the lower layer relative to the top strands
   float coverage_min_m = 0.0008f;   ///< food thinner than this shows the floor
   float coverage_full_m = 0.004f;   ///< food thicker than this is covered everywhere, gaps included
+  float render_scale = 1.0f;        ///< draw the scene at this fraction of the output size, then scale up, (0, 1]
 };
 
 /// What one frame shows.
@@ -90,6 +91,7 @@ class Renderer {
   void draw_pieces(const DrawContext& c);
   void draw_spatula(const FrameView& frame, const DrawContext& c);
   void draw_overlay(int width_px, int height_px);
+  unsigned scene_target(unsigned framebuffer, int width_px, int height_px, int& scene_w, int& scene_h);
 
   const food::Model& model_;
   const AtlasTexture* atlas_;
@@ -108,6 +110,8 @@ class Renderer {
   unsigned piece_vao_ = 0, piece_vbo_ = 0;
   unsigned spatula_vao_ = 0, spatula_vbo_ = 0;
   unsigned overlay_vao_ = 0, overlay_tex_ = 0;
+  unsigned scaled_fbo_ = 0, scaled_color_ = 0, scaled_depth_ = 0;  ///< render_scale < 1 only
+  int scaled_w_ = 0, scaled_h_ = 0;
   int overlay_w_ = 0, overlay_h_ = 0;
   std::string notice_;
   std::size_t point_capacity_ = 0;

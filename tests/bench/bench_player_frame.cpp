@@ -5,7 +5,9 @@
 // one row per stage (input, the model's table-4.1 stages, mapping, mesh, draw, present, frame,
 // and model_total = the whole model step), then a `fps` row per grid whose mean_s column holds
 // frames per second from the mean frame time and p99_s the fps at the p99 frame time.
-// Usage: bench_player_frame [FRAMES=200] [ATLAS_DIR]  (default atlas: data/atlas, else a generated one)
+// Usage: bench_player_frame [FRAMES=200] [ATLAS_DIR] [RENDER_SCALE=1]  (default atlas: data/atlas, else a
+// generated one; RENDER_SCALE is kiosk.yaml's view.render_scale)
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -34,12 +36,14 @@ constexpr int kWidth = 1280;
 constexpr int kHeight = 720;
 
 void bench_grid(const char* label, int points_across, int frames, const np::atlas::LoadedAtlas& atlas,
-                np::view::GlContext& gl, const np::input::Trace& trace) {
+                np::view::GlContext& gl, const np::input::Trace& trace, float render_scale) {
   np::food::ModelConfig cfg;
   cfg.pan.grid_points_across = points_across;
   const np::food::Model model = np::food::compile_model(cfg, np::app::atlas_loop(atlas.manifest));
   np::view::AtlasTexture texture(atlas);
-  np::view::Renderer renderer(model, &texture, np::view::RenderSettings{});
+  np::view::RenderSettings look;
+  look.render_scale = render_scale;
+  np::view::Renderer renderer(model, &texture, look);
   np::app::FrameDriver driver(model, np::input::MapperSettings{});
   np::input::ReplaySource source(trace, true);
   np::app::StageTimer timer(static_cast<std::size_t>(frames));
@@ -124,8 +128,9 @@ int main(int argc, char** argv) {
   auto gl = np::view::create_headless_context({kWidth, kHeight});
   std::fprintf(stderr, "bench_player_frame: %s, %d frames per grid\n", gl->describe().c_str(), frames);
   std::printf("grid,width,height,stage,mean_s,p99_s\n");
-  bench_grid("21x21", 21, frames, atlas, *gl, trace);
-  bench_grid("128x128", 128, frames, atlas, *gl, trace);
+  const float scale = argc > 3 ? std::clamp(static_cast<float>(std::atof(argv[3])), 0.25f, 1.0f) : 1.0f;
+  bench_grid("21x21", 21, frames, atlas, *gl, trace, scale);
+  bench_grid("128x128", 128, frames, atlas, *gl, trace, scale);
   std::error_code ec;
   fs::remove_all(tmp, ec);
   return 0;

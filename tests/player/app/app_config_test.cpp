@@ -53,6 +53,10 @@ TEST_CASE("app config: wrong values name their place and the fix", "[app][config
   CHECK(key.rfind("k.yaml:2:14:", 0) == 0);
   const std::string colour = first_error("view:\n  food_base: [1, 0.5]\n");
   CHECK(colour.rfind("k.yaml:2:14:", 0) == 0);
+  const std::string scale = first_error("view:\n  render_scale: 0.1\n");
+  CHECK(scale.rfind("k.yaml:2:17:", 0) == 0);
+  CHECK(scale.find("render_scale") != std::string::npos);
+  CHECK(first_error("view:\n  render_scale: 0.5\n").empty());
 }
 
 TEST_CASE("app config: relative paths are relative to the config file", "[app][config]") {

@@ -126,6 +126,30 @@ TEST_CASE("look: with the shipped atlas strands cover at least 90 % of the food 
   CHECK(tilted.strand_share >= 0.90);
 }
 
+TEST_CASE("look: view.render_scale draws the scene smaller and scales it up to the whole frame", "[view][gl][look]") {
+  LookScene s(dense_spec());
+  const auto a = s.render(false);
+  const test::MaskStats ma = test::measure_mask(s.render(true), kW, kH);
+  view::RenderSettings settings;
+  settings.render_scale = 0.5f;
+  s.renderer = std::make_unique<view::Renderer>(s.model, s.texture.get(), settings);
+  const auto b = s.render(false);
+  const test::MaskStats mb = test::measure_mask(s.render(true), kW, kH);
+  REQUIRE(a.size() == b.size());
+  // The same picture, softer: the food lands on the same pixels, and most pixels differ only a little.
+  INFO("food px: full " << ma.food_px << ", half scale " << mb.food_px);
+  REQUIRE(ma.food_px > 20000);
+  CHECK(std::abs(mb.food_px - ma.food_px) < 0.03 * ma.food_px);
+  int close = 0, differ = 0;
+  for (std::size_t k = 0; k < a.size(); k += 4) {
+    const int d = std::abs(a[k] - b[k]) + std::abs(a[k + 1] - b[k + 1]) + std::abs(a[k + 2] - b[k + 2]);
+    close += d < 30;
+    differ += d > 0;
+  }
+  CHECK(close > 0.9 * kW * kH);
+  CHECK(differ > 1000);  // it did draw at another size
+}
+
 TEST_CASE("look: the food's outline is smooth at sub-cell scale, level and under a tilt", "[view][gl][look]") {
   LookScene s(dense_spec());
   oval_pile(s.model, s.state);
