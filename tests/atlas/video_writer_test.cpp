@@ -41,13 +41,7 @@ TEST_CASE("open_video_writer writes H.264 into an .mp4 on this machine", "[atlas
   cv::VideoWriter w;
   REQUIRE(np::open_video_writer(w, file, np::video_codecs_for(file), 30.0, 64, 48) == 0);
   write_frames(w, 12, 64, 48);
-  const auto p = np::test::probe_video(file);
-  REQUIRE(p.opened);
-  CHECK(p.fourcc == "avc1");
-  CHECK(p.frame_count == 12);
-  CHECK(p.frames_decoded == 12);
-  CHECK(p.width_px == 64);
-  CHECK(p.height_px == 48);
+  CHECK(np::test::probe_video(file) == np::test::VideoProbe::h264(12, 64, 48));
 }
 
 TEST_CASE("a codec that does not open is followed by the next choice", "[atlas][video]") {

@@ -189,13 +189,7 @@ TEST_CASE("headless out FILE.mp4 is H.264 with every frame, and the player says 
   REQUIRE(r.exit_code == 0);
   CHECK(r.err.find("player: wrote 24 frames of H.264 (avc1) to " + video.string()) != std::string::npos);
   CHECK(r.err.find("warning") == std::string::npos);
-  const auto p = np::test::probe_video(video);
-  REQUIRE(p.opened);
-  CHECK(p.fourcc == "avc1");
-  CHECK(p.frame_count == 24);
-  CHECK(p.frames_decoded == 24);
-  CHECK(p.width_px == 320);
-  CHECK(p.height_px == 240);
+  CHECK(np::test::probe_video(video) == np::test::VideoProbe::h264(24, 320, 240));
 }
 
 TEST_CASE("with no Wii Remote the player keeps running and shows the connect notice", "[e2e][player]") {

@@ -4,6 +4,7 @@
 /// that includes it links opencv_core and opencv_videoio).
 
 #include <filesystem>
+#include <ostream>
 #include <string>
 
 #include <opencv2/core.hpp>
@@ -18,7 +19,17 @@ struct VideoProbe {
   int frames_decoded = 0;  ///< frames read one by one until the end
   int width_px = 0;
   int height_px = 0;
+
+  friend bool operator==(const VideoProbe&, const VideoProbe&) = default;
+  /// What a whole H.264 .mp4 of `frames` frames of `w` x `h` px reads back as.
+  static VideoProbe h264(int frames, int w, int h) { return {true, "avc1", frames, frames, w, h}; }
 };
+
+/// Catch prints a failed comparison with this.
+inline std::ostream& operator<<(std::ostream& os, const VideoProbe& p) {
+  return os << "{opened " << p.opened << ", fourcc '" << p.fourcc << "', " << p.frame_count << " frames in the container, "
+            << p.frames_decoded << " decoded, " << p.width_px << "x" << p.height_px << "}";
+}
 
 inline VideoProbe probe_video(const std::filesystem::path& file) {
   VideoProbe p;

@@ -90,13 +90,7 @@ TEST_CASE("the preview video is H.264 with every frame of the atlas", "[render][
   CHECK(r.video == dir / "preview.mp4");
   CHECK(r.codec == "avc1");
   CHECK(r.warning.empty());
-  const auto p = np::test::probe_video(r.video);
-  REQUIRE(p.opened);
-  CHECK(p.fourcc == "avc1");
-  CHECK(p.frame_count == 17);
-  CHECK(p.frames_decoded == 17);
-  CHECK(p.width_px == 64);
-  CHECK(p.height_px == 64);
+  CHECK(np::test::probe_video(r.video) == np::test::VideoProbe::h264(17, 64, 64));
 }
 
 TEST_CASE("sha256 matches the standard test vectors", "[render][sha256]") {

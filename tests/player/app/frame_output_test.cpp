@@ -38,13 +38,7 @@ TEST_CASE("an .mp4 output is H.264 with every frame written, renamed into place"
   CHECK_FALSE(fs::exists(dir / "run.mp4"));  // staged until finished
   write_frames(out, 15, 96, 64);
   CHECK(entries(dir.path()) == 1);
-  const auto p = np::test::probe_video(dir / "run.mp4");
-  REQUIRE(p.opened);
-  CHECK(p.fourcc == "avc1");
-  CHECK(p.frame_count == 15);
-  CHECK(p.frames_decoded == 15);
-  CHECK(p.width_px == 96);
-  CHECK(p.height_px == 64);
+  CHECK(np::test::probe_video(dir / "run.mp4") == np::test::VideoProbe::h264(15, 96, 64));
 }
 
 TEST_CASE("an .mkv output is H.264 too, an .avi output Motion-JPEG", "[player][app][video]") {
