@@ -14,7 +14,8 @@
 ///                rest_time_s: 0.5, bias_gain_per_s: 1, yaw_return_per_s: 0.5}
 ///       keyboard: {max_tilt_deg: 30, tilt_rate_deg_s: 90, shake_hz: 3, shake_accel_m_s2: 12}
 ///     kiosk: {idle_s: 90, attract_trace: ../data/traces/stir.trace, reset_key: r, reset_button: home}
-///     view: {food_base: [0.8, 0.62, 0.3], background: [...], pan_floor: [...], pan_wall: [...]}
+///     view: {food_base: [0.8, 0.62, 0.3], background: [...], pan_floor: [...], pan_wall: [...],
+///            render_scale: 1}
 ///     model: {...}                  # player-model's section
 
 #include <filesystem>

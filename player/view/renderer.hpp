@@ -72,7 +72,8 @@ class Renderer {
   /// Mask mode (tests, benchmarks): instead of colours each pixel says what it shows —
   /// red 255 inside the food's outline (wherever the heightfield's coverage is above zero), blue
   /// 255 where food is drawn (strands, the pile between them, spilled pieces), green the share of
-  /// that pixel's colour that comes from strands (0 elsewhere).
+  /// that pixel's colour that comes from strands (0 elsewhere). With render_scale < 1 the mask
+  /// is scaled up like the picture (linear filtering): read it with thresholds, as look_metrics does.
   void set_mask_mode(bool on) { mask_mode_ = on; }
 
   /// Pan coordinates (radii, x right, y away) under window pixel (x, y) for a level pan.

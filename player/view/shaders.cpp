@@ -132,8 +132,9 @@ vec2 relief_hit(vec2 st0, vec2 par) {
   return st0 + par * d;
 }
 
-vec4 frame_color(sampler2DArray tex, vec2 st) {
-  return mix(texture(tex, vec3(st, u_layer0)), texture(tex, vec3(st, u_layer1)), u_blend);
+// The top layer: the clock's two frames blended by its fraction.
+vec4 top_color(vec2 st) {
+  return mix(texture(u_color, vec3(st, u_layer0)), texture(u_color, vec3(st, u_layer1)), u_blend);
 }
 
 // The lower layer: the same frame turned about the pan's centre, seen deeper through the gaps.
@@ -171,7 +172,7 @@ void main() {
     vec2 st0 = vec2(v_uv.x, 1.0 - v_uv.y);  // atlas rows run top-down, image up = +y
     vec2 par = vec2(-view_pan.x, view_pan.y) / max(view_pan.z, 0.3) / u_extent;
     vec2 st = relief_hit(st0, par);
-    vec4 top = frame_color(u_color, st);
+    vec4 top = top_color(st);
     vec4 deep = texture(u_deep, vec3(deep_coords(st0, par), u_layer0));
     // Through a gap: the pan itself where the food is thin, the pile's shadowed depth where thick.
     vec3 hole = mix(floor_rgb, u_gap, smoothstep(u_coverage.y, 4.0 * u_coverage.y, v_height));
