@@ -1,5 +1,6 @@
 # np_clip: clip.h5 reader/writer (HDF5 C API) and the XDMF sidecar. The only code that sees HDF5.
 add_library(np_clip
+  clip_pose.cpp
   clip_reader.cpp
   clip_writer.cpp
   h5_handle.cpp

@@ -1,9 +1,10 @@
 #pragma once
 /// \file clip.hpp
 /// A simulated clip in memory: exactly the datasets of clip.h5 (format "noodlepan-clip",
-/// version 1, DESIGN.md). The simulator fills it frame by frame; the renderer reads it.
+/// version 2, docs/clip-format.md; version 1 files, which have no pan pose, still read). The simulator fills it frame by frame; the renderer reads it.
 /// Positions are stored as float32 like the file; the exact float64 state lives in the checkpoint.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -11,7 +12,8 @@
 namespace np::clip {
 
 inline constexpr const char* kFormat = "noodlepan-clip";
-inline constexpr int kFormatVersion = 1;
+inline constexpr int kFormatVersion = 2;
+inline constexpr int kOldestFormatVersion = 1;  ///< readers accept versions 1 .. kFormatVersion
 
 /// Per-frame statistics (/frames/stats/*), one entry per frame.
 struct FrameStats {
@@ -43,6 +45,10 @@ struct Clip {
   std::vector<float> positions;   ///< [F x P x 3] m, frame-major, then mass, then xyz
   std::vector<float> tools;       ///< [F x T x 3] m, tool axis foot point (x, y, z of its bottom)
   std::vector<float> centroid;    ///< [F x 3] m, centre of gravity of all masses
+  /// [F x 7] the pan's pose per frame, pan frame -> world: translation x, y, z (m), then the
+  /// rotation as a unit quaternion w, x, y, z. Empty for a version-1 clip (the pan at rest at
+  /// the origin).
+  std::vector<double> pan_pose;
   FrameStats stats;
 
   int strand_count() const { return strand_offsets.empty() ? 0 : static_cast<int>(strand_offsets.size()) - 1; }
@@ -52,6 +58,11 @@ struct Clip {
     const std::size_t f = time_s.size();
     return f == 0 ? 0 : static_cast<int>(tools.size() / (f * 3));
   }
+  /// Frame f's [P x 3] positions in the pan's frame (as they lie in the pan), into `out`
+  /// (P * 3 floats). Without a pan pose, the stored positions.
+  void pan_frame_positions(int f, float* out) const;
+  /// Frame f's centroid in the pan's frame.
+  std::array<double, 3> pan_frame_centroid(int f) const;
   /// Pointer to frame f's [P x 3] positions.
   const float* frame_positions(int f) const {
     return positions.data() + static_cast<std::size_t>(f) * static_cast<std::size_t>(mass_count()) * 3;

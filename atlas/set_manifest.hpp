@@ -1,0 +1,99 @@
+#pragma once
+/// \file set_manifest.hpp
+/// The clip-set contract (format "noodlepan-set", version 1; docs/set-format.md): a directory
+/// holding set.json and one atlas per clip. `bake set` writes it; the player reads it and picks
+/// the clip whose motion descriptor matches what the visitor does.
+///
+/// set.json:
+///
+///     {"format": "noodlepan-set", "version": 1, "name": "default",
+///      "clips": [{"name": "rest", "atlas": "rest/atlas", "clip": "rest/clip.h5",
+///                 "frame_count": 56, "fps": 28.0,
+///                 "motion": {"kind": "rest", "axis": "none", "sense": "none",
+///                            "frequency_hz": 0.0, "amplitude_m": 0.0}}, ...],
+///      "transitions": [[from_clip, from_frame, to_clip, to_frame, cost], ...]}
+///
+/// Frames are atlas frame indices of the clips' atlases; costs are in noodle diameters, the
+/// in-clip transition cost of docs/atlas-format.md measured across two clips of one portion
+/// (same strands), positions taken in the pan's frame.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "atlas/diagnostics.hpp"
+
+namespace np::atlas {
+
+inline constexpr const char* kSetFormat = "noodlepan-set";
+inline constexpr int kSetFormatVersion = 1;
+inline constexpr const char* kSetManifestFile = "set.json";
+inline constexpr int kMaxSetClips = 64;                   ///< readers reject sets with more clips
+inline constexpr int kMaxSetTransitions = 1'000'000;      ///< readers reject longer transition lists
+
+/// What the visitor does that a clip shows.
+enum class MotionKind { kRest, kSwing, kCircle, kJerk };
+/// The pan axis a swing or jerk runs along: x = left-right, y = forward-back (away from the
+/// visitor), pan frame as in SPEC B (+x right, +y away).
+enum class MotionAxis { kNone, kX, kY };
+/// Which way a circle turns, seen from above: counter-clockwise or clockwise.
+enum class MotionSense { kNone, kCcw, kCw };
+
+/// A clip's motion descriptor: the player matches recognised input against it.
+struct MotionDescriptor {
+  MotionKind kind = MotionKind::kRest;
+  MotionAxis axis = MotionAxis::kNone;    ///< swing, jerk: the axis; else kNone
+  MotionSense sense = MotionSense::kNone; ///< circle: the sense; else kNone
+  double frequency_hz = 0.0;              ///< swing, circle: cycles per second; else 0
+  double amplitude_m = 0.0;               ///< swing, circle, jerk: peak pan displacement, m
+};
+
+struct SetClip {
+  std::string name;   ///< unique in the set: [a-z0-9_-]+
+  std::string atlas;  ///< atlas directory, relative to the set directory (stays inside it)
+  std::string clip;   ///< clip.h5 it was rendered from, relative to the set directory ("" = not kept)
+  int frame_count = 0;///< = the atlas's frame_count
+  double fps = 0.0;   ///< = the atlas's fps
+  MotionDescriptor motion;
+};
+
+/// A jump from frame `from_frame` of clip `from_clip` to frame `to_frame` of clip `to_clip`
+/// (from_clip != to_clip), with its cost.
+struct SetTransition {
+  int from_clip = 0;
+  int from_frame = 0;
+  int to_clip = 0;
+  int to_frame = 0;
+  double cost = 0.0;
+};
+
+struct SetManifest {
+  std::string format = kSetFormat;
+  int version = kSetFormatVersion;
+  std::string name;
+  std::vector<SetClip> clips;
+  std::vector<SetTransition> transitions;  ///< sorted by (from_clip, from_frame, cost, to_clip, to_frame)
+};
+
+std::string_view to_string(MotionKind k);
+std::string_view to_string(MotionAxis a);
+std::string_view to_string(MotionSense s);
+std::optional<MotionKind> motion_kind_from_string(std::string_view s);
+std::optional<MotionAxis> motion_axis_from_string(std::string_view s);
+std::optional<MotionSense> motion_sense_from_string(std::string_view s);
+
+nlohmann::json to_json(const SetManifest& m);
+/// Missing keys, wrong types, out-of-range numbers, duplicate names, unsafe paths and
+/// transitions outside their clips are reported into `diag` (file = `file`, key = JSON path).
+SetManifest set_from_json(const nlohmann::json& j, const std::string& file, Diagnostics& diag);
+/// Reads `dir`/set.json; nullopt with at least one diagnostic on any problem.
+std::optional<SetManifest> read_set_manifest(const std::filesystem::path& dir, Diagnostics& diag);
+/// Like read_set_manifest but throws np::UserError (exit 2) with the first problem.
+SetManifest load_set_manifest(const std::filesystem::path& dir);
+/// Validates and writes `dir`/set.json through a staged file (never half-written).
+void write_set_manifest(const SetManifest& m, const std::filesystem::path& dir);
+
+}  // namespace np::atlas
