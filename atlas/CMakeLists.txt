@@ -4,8 +4,10 @@
 add_library(np_atlas
   diagnostics.cpp
   interrupt.cpp
+  json_reader.cpp
   manifest_io.cpp
   progress.cpp
+  set_manifest.cpp
   staged_path.cpp
   yaml_strict.cpp
 )

@@ -5,71 +5,19 @@
 #include <sstream>
 #include <system_error>
 
+#include "atlas/json_reader.hpp"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace np::atlas {
 namespace {
 
-/// Typed access to one JSON object that reports problems under a key path.
-class Reader {
+/// The atlas reader's JsonReader: a missing key means the atlas was not written by 'bake render'.
+class Reader : public JsonReader {
  public:
   Reader(const json& j, std::string path, const std::string& file, Diagnostics& diag)
-      : j_(j), path_(std::move(path)), file_(file), diag_(diag) {
-    if (!j_.is_object()) report("", "expected a JSON object", "");
-  }
-
-  const json* get(const std::string& key) {
-    if (!j_.is_object()) return nullptr;
-    const auto it = j_.find(key);
-    if (it == j_.end()) {
-      report(key, "missing", "rebake the atlas with 'bake render'");
-      return nullptr;
-    }
-    return &*it;
-  }
-  std::string string(const std::string& key) {
-    const json* v = get(key);
-    if (v == nullptr) return {};
-    if (!v->is_string()) {
-      report(key, "expected a string", "");
-      return {};
-    }
-    return v->get<std::string>();
-  }
-  long long integer(const std::string& key, long long lo, long long hi) {
-    const json* v = get(key);
-    if (v == nullptr) return 0;
-    if (!v->is_number_integer()) {
-      report(key, "expected an integer", "");
-      return 0;
-    }
-    const long long x = v->get<long long>();
-    if (x < lo || x > hi) {
-      report(key, std::to_string(x) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", "");
-      return 0;
-    }
-    return x;
-  }
-  double number(const std::string& key) {
-    const json* v = get(key);
-    if (v == nullptr) return 0.0;
-    if (!v->is_number()) {
-      report(key, "expected a number", "");
-      return 0.0;
-    }
-    return v->get<double>();
-  }
-  std::string key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
-  void report(const std::string& k, const std::string& message, const std::string& fix) {
-    diag_.add(Diagnostic{file_, 0, 0, k.empty() ? path_ : key(k), message, fix});
-  }
-
- private:
-  const json& j_;
-  std::string path_;
-  const std::string& file_;
-  Diagnostics& diag_;
+      : JsonReader(j, std::move(path), file, diag, "rebake the atlas with 'bake render'") {}
 };
 
 void read_pages(const json* arr, const std::string& file, Manifest& m, Diagnostics& diag) {

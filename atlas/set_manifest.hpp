@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -95,5 +96,17 @@ std::optional<SetManifest> read_set_manifest(const std::filesystem::path& dir, D
 SetManifest load_set_manifest(const std::filesystem::path& dir);
 /// Validates and writes `dir`/set.json through a staged file (never half-written).
 void write_set_manifest(const SetManifest& m, const std::filesystem::path& dir);
+
+/// Checks `m` without touching the file system: format and version, names, descriptors
+/// consistent with their kind, paths, frame counts, transitions inside their clips, sort order
+/// and the bounds kMaxSetClips / kMaxSetTransitions. Problems go to `diag` under JSON key paths.
+void validate_set_manifest(const SetManifest& m, const std::string& file, Diagnostics& diag);
+/// True for a clip or set name: 1 to 64 characters of [a-z0-9_-].
+bool is_valid_set_name(std::string_view name);
+/// True when `path` is relative, has no "." or ".." component, no empty component, no '\\'
+/// and no control character: joined to the set directory it stays inside it.
+bool is_safe_relative_path(std::string_view path);
+/// The set directory for `path`: `path` itself, or its parent if `path` names set.json.
+std::filesystem::path set_dir_of(const std::filesystem::path& path);
 
 }  // namespace np::atlas

@@ -3,6 +3,7 @@ np_add_test(np_atlas_tests
     diagnostics_test.cpp
     manifest_io_test.cpp
     progress_test.cpp
+    set_manifest_test.cpp
     staged_path_test.cpp
     yaml_strict_test.cpp
   LIBS np_atlas)
