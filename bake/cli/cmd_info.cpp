@@ -1,4 +1,4 @@
-// `bake info clip.h5|ATLASDIR [--json]`: a human summary of a clip or an atlas; JSON for machines.
+// `bake info clip.h5|ATLASDIR|SETDIR [--json]`: a human summary of a clip, an atlas or a set; JSON for machines.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -12,6 +12,7 @@
 #include "atlas/diagnostics.hpp"
 #include "atlas/manifest_io.hpp"
 #include "bake/cli/command.hpp"
+#include "bake/cli/info_set.hpp"
 #include "bake/clip/clip_io.hpp"
 
 namespace np::bake {
@@ -157,20 +158,23 @@ void add_info_command(CLI::App& app, CommonOptions& common, CommandTable& table)
     bool json = false;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* sub = app.add_subcommand("info", "Summarise a clip (clip.h5) or an atlas directory");
-  sub->add_option("path", args->path, "A clip.h5 file or an atlas directory (or its atlas.json)")->required();
+  CLI::App* sub = app.add_subcommand("info", "Summarise a clip (clip.h5), an atlas directory or a clip set (its directory or set.json)");
+  sub->add_option("path", args->path, "A clip.h5 file, an atlas directory (or its atlas.json), or a set directory (or its set.json)")->required();
   sub->add_flag("--json", args->json, "Print one JSON object instead of the human summary");
   add_common_options(*sub, common);
   table[sub] = [args] {
     std::error_code ec;
     const fs::path p = args->path;
     if (!fs::exists(p, ec)) {
-      fail_input(args->path, "", "does not exist", "pass a clip.h5 file or an atlas directory");
+      fail_input(args->path, "", "does not exist", "pass a clip.h5 file, an atlas directory or a set directory");
     }
-    const bool is_atlas = fs::is_directory(p, ec) || p.filename() == atlas::kManifestFile;
-    const json j = is_atlas ? atlas_summary(p) : clip_summary(args->path);
+    const bool is_set = is_set_path(p);
+    const bool is_atlas = !is_set && (fs::is_directory(p, ec) || p.filename() == atlas::kManifestFile);
+    const json j = is_set ? set_summary(p) : is_atlas ? atlas_summary(p) : clip_summary(args->path);
     if (args->json) {
       std::cout << j.dump(2) << '\n';
+    } else if (is_set) {
+      print_set_summary(j, std::cout);
     } else {
       print_human(j, std::cout);
     }

@@ -36,5 +36,6 @@ void add_validate_command(CLI::App& app, CommonOptions& common, CommandTable& ta
 void add_render_command(CLI::App& app, CommonOptions& common, CommandTable& table);
 void add_info_command(CLI::App& app, CommonOptions& common, CommandTable& table);
 void add_run_command(CLI::App& app, CommonOptions& common, CommandTable& table);
+void add_set_command(CLI::App& app, CommonOptions& common, CommandTable& table);
 
 }  // namespace np::bake

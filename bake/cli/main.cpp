@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   add_render_command(app, common, table);
   add_validate_command(app, common, table);
   add_info_command(app, common, table);
+  add_set_command(app, common, table);
 
   try {
     app.parse(argc, argv);

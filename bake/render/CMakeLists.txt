@@ -8,6 +8,7 @@ add_library(np_render
   pile_occlusion.cpp
   preview.cpp
   render_job.cpp
+  set_transitions.cpp
   sha256.cpp
   strand_shading.cpp
   transitions.cpp
@@ -15,4 +16,4 @@ add_library(np_render
 target_include_directories(np_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(np_render
   PUBLIC np_atlas np_atlas_images np_scene np_clip opencv_core Threads::Threads
-  PRIVATE opencv_imgproc opencv_imgcodecs opencv_videoio OpenSSL::Crypto np_warnings)
+  PRIVATE opencv_imgproc opencv_imgcodecs opencv_videoio OpenSSL::Crypto Eigen3::Eigen np_warnings)
