@@ -115,7 +115,8 @@ SetClipSpec read_clip(MapReader r, const fs::path& base) {
 
 std::optional<SetFile> parse_document(const yaml::Document& doc, Diagnostics& diag) {
   const std::size_t before = diag.size();
-  if (!doc.root.IsDefined() || doc.root.IsNull()) {
+  // yaml_strict reads an empty or comment-only file as an empty mapping.
+  if (!doc.root.IsDefined() || doc.root.IsNull() || (doc.root.IsMap() && doc.root.size() == 0)) {
     diag.add({doc.file, 0, 0, "", "the set file is empty (or only comments)", "write a set: 'name:' and 'clips:'; " + std::string(kDocs)});
     return std::nullopt;
   }

@@ -1,4 +1,4 @@
-foreach(dir sim scene clip render cli)
+foreach(dir sim scene clip render set cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -19,6 +19,12 @@ np_add_test(np_e2e_render_tests
   LIBS np_clip np_atlas np_atlas_images nlohmann_json::nlohmann_json opencv_core opencv_videoio)
 add_dependencies(np_e2e_render_tests bake)
 
+# bake set / bake info on a set (clip sets)
+np_add_test(np_e2e_set_tests
+  SOURCES set_cli_test.cpp
+  LIBS np_clip np_atlas nlohmann_json::nlohmann_json)
+add_dependencies(np_e2e_set_tests bake)
+
 # player (player-app): headless replays on the tests' tiny atlas
 if(TARGET player)
   np_add_test(np_e2e_player_tests
