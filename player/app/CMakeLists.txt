@@ -2,6 +2,8 @@
 # frame benchmark link.
 
 add_library(np_player_app
+  clip_log.cpp
+  clip_set_loader.cpp
   data_paths.cpp
   frame_driver.cpp
   frame_output.cpp

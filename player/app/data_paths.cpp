@@ -38,4 +38,10 @@ std::filesystem::path data_dir() {
 
 std::filesystem::path default_atlas_dir() { return data_dir() / "atlas"; }
 
+std::filesystem::path default_set_dir() {
+  std::error_code ec;
+  const std::filesystem::path set = data_dir() / "set";
+  return std::filesystem::is_regular_file(set / "set.json", ec) ? set : default_atlas_dir();
+}
+
 }  // namespace np::app

@@ -15,5 +15,8 @@ std::vector<std::filesystem::path> data_dir_candidates();
 std::filesystem::path data_dir();
 /// The default atlas directory: data_dir() / "atlas".
 std::filesystem::path default_atlas_dir();
+/// What the player plays without --atlas: data_dir() / "set" when it holds a set.json (the
+/// shipped clip set), else default_atlas_dir().
+std::filesystem::path default_set_dir();
 
 }  // namespace np::app

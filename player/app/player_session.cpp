@@ -11,6 +11,7 @@
 #include "atlas/diagnostics.hpp"
 #include "atlas/interrupt.hpp"
 #include "atlas/manifest_images.hpp"
+#include "player/app/clip_log.hpp"
 #include "player/app/data_paths.hpp"
 #include "player/app/frame_driver.hpp"
 #include "player/app/frame_output.hpp"
@@ -74,9 +75,19 @@ int run_player(const PlayerOptions& options) {
   const int height = gl->height_px();
   if (!options.quiet) std::cerr << "player: " << gl->describe() << ", " << width << "x" << height << '\n';
 
-  std::unique_ptr<view::AtlasTexture> atlas_tex;
-  if (s.atlas) atlas_tex = std::make_unique<view::AtlasTexture>(*s.atlas);
-  view::Renderer renderer(s.model, atlas_tex.get(), s.render);
+  // Every clip's atlas goes to the GPU once, at start-up.
+  std::vector<std::unique_ptr<view::AtlasTexture>> atlas_tex;
+  std::vector<const view::AtlasTexture*> atlas_ptrs;
+  for (const atlas::LoadedAtlas& a : s.clips.atlases) {
+    atlas_tex.push_back(std::make_unique<view::AtlasTexture>(a));
+    atlas_ptrs.push_back(atlas_tex.back().get());
+  }
+  if (!options.quiet && s.clips.is_set) {
+    std::cerr << "player: set '" << s.clips.name << "': " << s.clips.atlases.size() << " clips, "
+              << s.model.cross_transitions.size() << " transitions within switching.max_cost\n";
+  }
+  view::Renderer renderer(s.model, atlas_ptrs, s.render);
+  ClipLog clip_log(s.clips.clip_names);
 
   // ---- inputs ----
   std::unique_ptr<input::SdlInput> sdl_input;
@@ -173,6 +184,8 @@ int run_player(const PlayerOptions& options) {
     t[static_cast<int>(Row::kCollapseSurface)] = stats.stage_s[static_cast<int>(food::Stage::kCollapseSurface)];
     t[static_cast<int>(Row::kApply)] = stats.stage_s[static_cast<int>(food::Stage::kApply)];
     t[static_cast<int>(Row::kParticles)] = stats.stage_s[static_cast<int>(food::Stage::kParticles)];
+    t[static_cast<int>(Row::kRecognition)] = stats.stage_s[static_cast<int>(food::Stage::kRecognition)];
+    t[static_cast<int>(Row::kSwitching)] = stats.stage_s[static_cast<int>(food::Stage::kSwitching)];
     t[static_cast<int>(Row::kMapping)] = stats.stage_s[static_cast<int>(food::Stage::kMapping)];
 
     // View.
@@ -184,6 +197,12 @@ int run_player(const PlayerOptions& options) {
     fv.orientation = in.motion.orientation;
     fv.spatula = driver.spatula();
     fv.clock_frame = food::clock_frame(driver.state());
+    fv.clip = stats.clip;
+    fv.fade_clip = stats.fade_clip;
+    fv.fade_frame = stats.fade_frame;
+    fv.fade_weight = static_cast<float>(stats.fade_weight);
+    clip_log.add(stats, dt);
+    if (stats.switched && !options.quiet) std::cerr << "player: clip " << clip_log.describe(stats.switch_event) << '\n';
     const Clock::time_point t2 = Clock::now();
     renderer.prepare(fv);
     const Clock::time_point t3 = Clock::now();
@@ -226,7 +245,10 @@ int run_player(const PlayerOptions& options) {
                 << (output->is_video() ? " of " + output->codec() : std::string()) << " to " << output->path().string() << '\n';
     }
   }
-  if (options.stats) timer.print(std::cout);
+  if (options.stats) {
+    timer.print(std::cout);
+    clip_log.print(std::cout);
+  }
   return to_int(ExitCode::kOk);
 }
 

@@ -63,12 +63,13 @@ Session set_up_session(const PlayerOptions& o) {
     throw UserError(ExitCode::kBadInput, Diagnostic{"", 0, 0, "--out", "--out writes rendered frames only when headless", "add --headless"});
   }
 
-  // The atlas: --atlas, else the config's, else the shipped default. Missing or corrupt: exit 2.
-  std::filesystem::path atlas_dir = !o.atlas.empty() ? std::filesystem::path(o.atlas)
-                                    : !s.app.atlas.empty() ? s.app.atlas
-                                                           : default_atlas_dir();
-  s.atlas = atlas::load_atlas(atlas_dir);
-  s.model = food::compile_model(s.model_config, atlas_loop(s.atlas->manifest));
+  // The set or atlas: --atlas, else the config's, else the shipped default set (or atlas).
+  // Missing or corrupt: exit 2.
+  const std::filesystem::path atlas_dir = !o.atlas.empty() ? std::filesystem::path(o.atlas)
+                                          : !s.app.atlas.empty() ? s.app.atlas
+                                                                 : default_set_dir();
+  s.clips = load_clip_set(atlas_dir);
+  s.model = food::compile_model(s.model_config, s.clips.spec);
 
   if (!s.replay && !o.headless && !s.app.kiosk.attract_trace.empty()) {
     s.attract_trace = input::read_trace(s.app.kiosk.attract_trace);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "atlas/manifest_images.hpp"
+#include "player/app/clip_set_loader.hpp"
 #include "player/app/player_options.hpp"
 #include "player/config/app_config.hpp"
 #include "player/input/replay_source.hpp"
@@ -24,7 +25,7 @@ namespace np::app {
 struct Session {
   config::AppConfig app;
   food::ModelConfig model_config;
-  std::optional<atlas::LoadedAtlas> atlas;
+  LoadedClipSet clips;  ///< the set (a plain atlas: a set of one); atlases[k] is clip k's
   food::Model model;
   view::RenderSettings render;
   std::optional<input::ReplaySource> replay;  ///< --input replay:TRACE

@@ -11,7 +11,7 @@ namespace np::app {
 const char* row_name(Row r) {
   static constexpr std::array<const char*, static_cast<int>(Row::kCount)> kNames{
       "input", "pan_surface", "tool_surface", "collapse_surface", "apply", "particles",
-      "mapping", "mesh", "draw", "present", "frame"};
+      "recognition", "switching", "mapping", "mesh", "draw", "present", "frame"};
   return kNames.at(static_cast<std::size_t>(r));
 }
 

@@ -21,6 +21,8 @@ enum class Row {
   kCollapseSurface,
   kApply,
   kParticles,
+  kRecognition,  ///< the visitor's motion over the window (issue 17)
+  kSwitching,    ///< choosing the clip, planning the switch
   kMapping,
   kMesh,
   kDraw,

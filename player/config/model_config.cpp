@@ -104,6 +104,30 @@ void read_clock(MapReader r, food::ClockConfig& c) {
   r.finish();
 }
 
+void read_recognition(MapReader r, food::RecognitionConfig& c) {
+  c.window_s = r.number("window_s", c.window_s, {0.0, 4.0, true, false});
+  c.rest_accel_m_s2 = r.number("rest_accel_m_s2", c.rest_accel_m_s2, Range::positive());
+  c.circle_ratio = r.number("circle_ratio", c.circle_ratio, open_unit());
+  c.loud_accel_m_s2 = r.number("loud_accel_m_s2", c.loud_accel_m_s2, Range::positive());
+  c.quiet_s = r.number("quiet_s", c.quiet_s, Range::positive());
+  c.burst_max_s = r.number("burst_max_s", c.burst_max_s, Range::positive());
+  c.jerk_crest = r.number("jerk_crest", c.jerk_crest, Range::at_least(1.0));
+  c.jerk_hold_s = r.number("jerk_hold_s", c.jerk_hold_s, Range::non_negative());
+  c.spatula_min_turns = r.number("spatula_min_turns", c.spatula_min_turns, Range::positive());
+  c.spatula_active_share = r.number("spatula_active_share", c.spatula_active_share, Range::unit());
+  c.spatula_min_radius_m = r.number("spatula_min_radius_m", c.spatula_min_radius_m, Range::non_negative());
+  r.finish();
+}
+
+void read_switching(MapReader r, food::SwitchConfig& c) {
+  c.dwell_s = r.number("dwell_s", c.dwell_s, Range::non_negative());
+  c.min_play_s = r.number("min_play_s", c.min_play_s, Range::non_negative());
+  c.reach_s = r.number("reach_s", c.reach_s, Range::non_negative());
+  c.fade_s = r.number("fade_s", c.fade_s, Range::positive());
+  c.max_cost = r.number("max_cost", c.max_cost, Range::non_negative());
+  r.finish();
+}
+
 }  // namespace
 
 food::ModelConfig read_model_config(yaml::MapReader& model) {
@@ -122,6 +146,8 @@ food::ModelConfig read_model_config(yaml::MapReader& model) {
   read_texture(model.map("texture"), cfg.texture);
   read_spatula(model.map("spatula"), cfg.spatula);
   read_clock(model.map("clock"), cfg.clock);
+  read_recognition(model.map("recognition"), cfg.recognition);
+  read_switching(model.map("switching"), cfg.switching);
   model.finish();
   return cfg;
 }

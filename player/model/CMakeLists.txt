@@ -10,6 +10,9 @@ add_library(np_player_model
   spill.cpp
   texture_sliding.cpp
   noodle_clock.cpp
+  motion_recognizer.cpp
+  clip_set.cpp
+  clip_switch.cpp
   step.cpp
 )
 target_include_directories(np_player_model PUBLIC ${PROJECT_SOURCE_DIR})

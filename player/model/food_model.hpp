@@ -25,6 +25,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "player/model/motion.hpp"
+
 namespace np::food {
 
 // ------------------------------------------------------------------------------------------------
@@ -154,6 +156,8 @@ struct ModelConfig {
   TextureConfig texture;
   SpatulaConfig spatula;
   ClockConfig clock;
+  RecognitionConfig recognition;  ///< the visitor's motion from the input (issue 17)
+  SwitchConfig switching;         ///< choosing and switching clips of a set (issue 17)
   double reference_dt_s = 1.0 / 60.0;  ///< frame length the per-frame constants were tuned at, s, > 0
   std::uint64_t seed = 1;              ///< seed of the particle / transition RNG
 };
@@ -166,6 +170,28 @@ struct AtlasLoop {
   /// Optional: per-frame centroid of the noodles in metres relative to the frame centre
   /// (manifest centroid_uv converted with extent_m), [frame_count] or empty (= all at the centre).
   std::vector<Eigen::Vector2d> centroid_m;
+};
+
+/// One clip of a set: its loop and the motion it shows.
+struct ClipSpec {
+  AtlasLoop loop;
+  Motion motion;
+};
+
+/// A set transition: frame `from_frame` of clip `from_clip` looks like frame `to_frame` of clip
+/// `to_clip` (from_clip != to_clip), at `cost` noodle diameters (set.json `transitions`).
+struct JumpSpec {
+  int from_clip = 0;
+  int from_frame = 0;
+  int to_clip = 0;
+  int to_frame = 0;
+  double cost = 0.0;
+};
+
+/// The clips the player may play (a set; a plain atlas is a set of one with a rest clip).
+struct ClipSetSpec {
+  std::vector<ClipSpec> clips;
+  std::vector<JumpSpec> transitions;
 };
 
 // ------------------------------------------------------------------------------------------------
@@ -199,6 +225,10 @@ struct Model {
   AtlasLoop loop;                                ///< the noodle animation's loop
   std::vector<int> transition_offsets;           ///< [frame_count + 1] CSR into transition_targets
   std::vector<int> transition_targets;           ///< [T] target frame of each transition, by source frame
+                                                 ///<     (loop and these two: clip 0's, the whole animation of a set of one)
+  std::vector<ClipLoop> clips;                   ///< [C >= 1] every clip of the set, clip 0 = `loop`
+  std::vector<CrossTransition> cross_transitions;///< set transitions, rows by (clip, frame) through ClipLoop::cross_offsets,
+                                                 ///<     each row sorted by cost
 
   int cell_count() const { return static_cast<int>(position_m.size()); }
   int quad_count() const { return static_cast<int>(quads.size()); }
@@ -240,6 +270,8 @@ struct State {
   bool collapse_active = false;                 ///< a collapse episode is running (B7)
   int collapse_steps = 0;                       ///< frames the current episode has run
   ClockState clock;
+  RecognizerState recognizer;                   ///< the visitor's motion over the sliding window
+  ClipState clips;                              ///< which clip plays, and the switch under way
   bool spatula_had_pose = false;                ///< the spatula was active last frame
   Eigen::Vector3d spatula_prev_position_m{0.0, 0.0, 0.0};
   double spatula_prev_yaw_rad = 0.0;
@@ -255,7 +287,10 @@ struct Scratch {
 };
 
 /// Table 4.1's model rows, in step order.
-enum class Stage { kPanSurface = 0, kToolSurface, kCollapseSurface, kApply, kParticles, kMapping, kCount };
+/// kRecognition (the visitor's motion) and kSwitching (choosing the clip) run before the clock.
+enum class Stage {
+  kPanSurface = 0, kToolSurface, kCollapseSurface, kApply, kParticles, kRecognition, kSwitching, kMapping, kCount
+};
 /// Stage names as printed by benchmarks and `--stats` ("pan_surface", ...).
 const char* stage_name(Stage s);
 
@@ -279,6 +314,13 @@ struct Stats {
   double clock_rate = 0.0;              ///< playback rate (x atlas fps)
   double clock_frame = 0.0;             ///< frame cursor after the step
   Eigen::Vector2d animation_offset_m{0.0, 0.0};  ///< C3: where to place the animation's frame centre
+  Motion motion;                        ///< what the recogniser saw this frame
+  int clip = 0;                         ///< the clip playing after the step
+  bool switched = false;                ///< a switch happened this frame: `switch_event` says which
+  SwitchEvent switch_event;
+  int fade_clip = -1;                   ///< the clip fading out, -1 = none
+  double fade_frame = 0.0;              ///< its frame position
+  double fade_weight = 0.0;             ///< its share of the picture, (0, 1] while fading
   int free_particles = 0;
   int existence_visible = 0;
   std::array<double, static_cast<int>(Stage::kCount)> stage_s{};  ///< seconds per stage this frame
@@ -311,6 +353,9 @@ struct SpatulaInput {
 /// Builds the grid and index lists. `config` must have passed validation (player/config does it);
 /// `loop` may be empty (frame_count 0): the clock then stays at 0.
 Model compile_model(const ModelConfig& config, const AtlasLoop& loop = {});
+/// The same for a set of clips (at least one; clip 0 is what plays first). Transitions naming
+/// clips or frames outside the set, or costing more than `config.switching.max_cost`, are dropped.
+Model compile_model(const ModelConfig& config, const ClipSetSpec& set);
 /// The food at rest in its initial shape, G_c computed, particles drawn, clock at frame 0.
 State initial_state(const Model& model);
 /// Buffers sized for `model`.
@@ -336,11 +381,28 @@ Eigen::Vector2d grid_point_m(const Model& model, int i, int j);
 /// position minus the quad's sliding offset T_IJ minus the animation offset (C3), mapped from a
 /// square of side `extent_m` centred on the pan axis to [0, 1]^2 (u along +x, v along +y).
 Eigen::Vector2f quad_uv(const Model& model, const State& state, int q, int k, double extent_m);
-/// The noodle clock's frame position, in [0, frame_count - 1] (0 without an atlas).
+/// The noodle clock's frame position, in [0, frame_count - 1] of the playing clip (0 without an atlas).
 double clock_frame(const State& state);
+/// The clip playing (an index into Model::clips).
+inline int clock_clip(const State& state) { return state.clips.clip; }
 /// C3: offset (m, pan frame) at which to draw the animation's frame centre so that its
 /// centroid lands on G_c.
 Eigen::Vector2d animation_offset_m(const Model& model, const State& state);
+/// C3 for frame position `cursor` of clip `clip` (the clip fading out uses its own centroids).
+Eigen::Vector2d animation_offset_m(const Model& model, const State& state, int clip, double cursor);
+
+// ------------------------------------------------------------------------------------------------
+// The visitor's motion and the clip it asks for (issue 17; also run inside `step`)
+// ------------------------------------------------------------------------------------------------
+
+/// The sample the recogniser keeps of one frame's input.
+MotionSample motion_sample(const PanMotion& motion, const SpatulaInput& spatula);
+/// Adds `sample` to the ring and recognises the motion over the window; stores it in
+/// `rs.motion` and returns it. Pure, allocation-free, O(window).
+Motion recognize_motion(const RecognitionConfig& config, RecognizerState& rs, const MotionSample& sample);
+/// The clip of `model` that best shows `motion`: same kind, then axis or sense, then the nearest
+/// frequency and amplitude (log ratios); else the first rest clip; else clip 0.
+int best_clip(const Model& model, const Motion& motion);
 /// The blade's four corners (pan frame, m): bottom-left, bottom-right, top-right, top-left.
 std::array<Eigen::Vector3d, 4> spatula_corners(const Model& model, const SpatulaInput& spatula);
 /// 64-bit hash of every State field (determinism tests, benchmarks).

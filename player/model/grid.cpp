@@ -83,33 +83,33 @@ void build_y_edges(Model& m) {
     if (m.neighbours[c][kPosY] >= 0) m.edges.push_back({c, m.neighbours[c][kPosY]});
 }
 
-void build_loop(Model& m, const AtlasLoop& loop) {
-  m.loop = loop;
-  const int frames = std::max(0, loop.frame_count);
-  m.loop.frame_count = frames;
-  if (!(m.loop.fps > 0.0) || !std::isfinite(m.loop.fps)) m.loop.fps = 28.0;
-  if (static_cast<int>(m.loop.centroid_m.size()) != frames) m.loop.centroid_m.clear();
-  // CSR by source frame; transitions naming frames outside the atlas are ignored.
-  m.transition_offsets.assign(static_cast<std::size_t>(frames) + 1, 0);
-  for (const auto& t : loop.transitions)
-    if (t[0] >= 0 && t[0] < frames && t[1] >= 0 && t[1] < frames && t[0] != t[1]) ++m.transition_offsets[t[0] + 1];
-  for (int f = 0; f < frames; ++f) m.transition_offsets[f + 1] += m.transition_offsets[f];
-  m.transition_targets.assign(static_cast<std::size_t>(m.transition_offsets[frames]), 0);
-  std::vector<int> fill(m.transition_offsets.begin(), m.transition_offsets.end() - 1);
-  for (const auto& t : loop.transitions)
-    if (t[0] >= 0 && t[0] < frames && t[1] >= 0 && t[1] < frames && t[0] != t[1])
-      m.transition_targets[fill[t[0]]++] = t[1];
+// Clip 0's loop also fills the single-clip fields (what a set of one plays, as before sets).
+void build_loops(Model& m, const ClipSetSpec& set) {
+  detail::build_clip_set(m, set);
+  const ClipLoop& first = m.clips.front();
+  m.loop = set.clips.empty() ? AtlasLoop{} : set.clips.front().loop;
+  m.loop.frame_count = first.frame_count;
+  m.loop.fps = first.fps;
+  m.loop.centroid_m = first.centroid_m;
+  m.transition_offsets = first.transition_offsets;
+  m.transition_targets = first.transition_targets;
 }
 
 }  // namespace
 
 Model compile_model(const ModelConfig& config, const AtlasLoop& loop) {
+  ClipSetSpec one;
+  one.clips.push_back(ClipSpec{loop, Motion{}});
+  return compile_model(config, one);
+}
+
+Model compile_model(const ModelConfig& config, const ClipSetSpec& set) {
   Model m;
   m.config = config;
   build_cells(m);
   build_lists(m);
   build_y_edges(m);
-  build_loop(m, loop);
+  build_loops(m, set);
   return m;
 }
 

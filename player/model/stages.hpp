@@ -86,7 +86,16 @@ void draw_existence_particles(const Model& model, State& state);
 /// B8 [2.21]-[2.25]: per-quad texture velocity and offset. Needs G_c and the previous heights.
 void slide_textures(const Model& model, State& state);
 
-/// C2-C4: V_var [3.9] -> rate [3.10] -> ping-pong cursor with transition jumps. Returns V_var.
+/// C2-C4: V_var [3.9] -> rate [3.10] -> ping-pong cursor with transition jumps; a planned set
+/// transition is taken when the cursor crosses its frame, and a fading clip plays on. Returns V_var.
 double advance_clock(const Model& model, State& state, double dt_s);
+
+/// Compiles `set` into `model.clips` and `model.cross_transitions` (always at least one clip).
+void build_clip_set(Model& model, const ClipSetSpec& set);
+/// Choosing and switching (issue 17): hysteresis on the best clip for the recognised motion, then
+/// a plan to take the cheapest set transition on the cursor's path within reach, else a fade.
+void choose_clip(const Model& model, State& state, double dt_s);
+/// Makes clip `to` the playing one and logs the switch (`cost` < 0: a cross-fade).
+void take_switch(State& state, int to, int from_frame, int to_frame, double cost, double dt_s);
 
 }  // namespace np::food::detail

@@ -18,6 +18,8 @@ const char* stage_name(Stage s) {
     case Stage::kCollapseSurface: return "collapse_surface";
     case Stage::kApply: return "apply";
     case Stage::kParticles: return "particles";
+    case Stage::kRecognition: return "recognition";
+    case Stage::kSwitching: return "switching";
     case Stage::kMapping: return "mapping";
     case Stage::kCount: break;
   }
@@ -106,6 +108,14 @@ void step(const Model& model, State& state, Scratch& scratch, Stats& stats, cons
   detail::draw_existence_particles(model, state);
   timer.mark(Stage::kParticles);
 
+  // Recognition and switching (issue 17): the visitor's motion over the window picks the clip
+  // the clock plays; with one clip nothing switches and the clock runs exactly as before.
+  const Motion seen = recognize_motion(model.config.recognition, state.recognizer, motion_sample(motion, spatula));
+  timer.mark(Stage::kRecognition);
+  const int switches_before = state.clips.switches;
+  detail::choose_clip(model, state, dt);
+  timer.mark(Stage::kSwitching);
+
   // Mapping: G_c, texture sliding (B8), noodle clock (C2-C4).
   state.gc_m = centre_of_gravity(model, state.height_m);
   detail::slide_textures(model, state);
@@ -133,6 +143,13 @@ void step(const Model& model, State& state, Scratch& scratch, Stats& stats, cons
   stats.clock_rate = state.clock.rate;
   stats.clock_frame = state.clock.cursor;
   stats.animation_offset_m = animation_offset_m(model, state);
+  stats.motion = seen;
+  stats.clip = state.clips.clip;
+  stats.switched = state.clips.switches != switches_before;
+  stats.switch_event = state.clips.last;
+  stats.fade_clip = state.clips.fade_clip;
+  stats.fade_frame = state.clips.fade_cursor;
+  stats.fade_weight = state.clips.fade_clip >= 0 ? state.clips.fade_left_s / model.config.switching.fade_s : 0.0;
   stats.free_particles = static_cast<int>(state.free_particles.size());
   stats.existence_visible = state.existence_visible;
   stats.total_s = std::chrono::duration<double>(Clock::now() - start).count();
@@ -159,12 +176,40 @@ struct Hasher {
     value(v.y());
     value(v.z());
   }
+  void motion(const Motion& m) {
+    value(m.kind);
+    value(m.axis);
+    value(m.sense);
+    value(m.frequency_hz);
+    value(m.amplitude_m);
+  }
+  void recognizer(const RecognizerState& r) {
+    for (const MotionSample& x : r.ring) {
+      value(x.dt_s);
+      vec2(x.accel_m_s2);
+      vec2(x.spatula_m);
+      value(x.spatula);
+    }
+    value(r.head);
+    value(r.count);
+    value(r.jerk_left_s);
+    motion(r.motion);
+  }
+  void clips(const ClipState& c) {
+    for (int v : {c.clip, c.candidate, c.target, c.plan_from, c.plan_to, c.fade_clip, c.fade_direction, c.switches})
+      value(v);
+    for (double v : {c.playing_s, c.candidate_s, c.plan_cost, c.plan_left_s, c.fade_cursor, c.fade_left_s}) value(v);
+    const SwitchEvent& e = c.last;
+    value(e.time_s);
+    for (int v : {e.from_clip, e.to_clip, e.from_frame, e.to_frame}) value(v);
+    value(e.cost);
+  }
 };
 
 }  // namespace
 
 // A new State field must be hashed below (and compared in the determinism tests).
-static_assert(sizeof(void*) != 8 || sizeof(State) == 320, "State changed: update state_hash");
+static_assert(sizeof(void*) != 8 || sizeof(State) == 16896, "State changed: update state_hash");
 
 std::uint64_t state_hash(const State& s) {
   Hasher h;
@@ -191,6 +236,8 @@ std::uint64_t state_hash(const State& s) {
   h.value(s.clock.cursor);
   h.value(s.clock.direction);
   h.value(s.clock.rate);
+  h.recognizer(s.recognizer);
+  h.clips(s.clips);
   h.value(s.spatula_had_pose);
   h.vec2(s.spatula_prev_position_m.head<2>());
   h.value(s.spatula_prev_position_m.z());

@@ -18,7 +18,7 @@ namespace {
 constexpr int kRimSegments = 128;
 
 // Texture units of the food program.
-enum Unit : int { kColorUnit = 0, kHeightMapUnit, kDeepUnit, kSurfaceUnit, kOffsetsUnit, kLightUnit };
+enum Unit : int { kColorUnit = 0, kHeightMapUnit, kDeepUnit, kSurfaceUnit, kOffsetsUnit, kLightUnit, kFadeColorUnit };
 
 void push_vertex(std::vector<float>& out, const Eigen::Vector3f& p, const Eigen::Vector3f& n) {
   out.insert(out.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
@@ -109,7 +109,11 @@ DiscMesh make_disc_mesh(double radius_m, int rings) {
 }
 
 Renderer::Renderer(const food::Model& model, const AtlasTexture* atlas, RenderSettings settings)
-    : model_(model), atlas_(atlas), settings_(settings), fields_(model) {
+    : Renderer(model, atlas != nullptr ? std::vector<const AtlasTexture*>{atlas} : std::vector<const AtlasTexture*>{},
+               settings) {}
+
+Renderer::Renderer(const food::Model& model, std::vector<const AtlasTexture*> atlases, RenderSettings settings)
+    : model_(model), atlases_(std::move(atlases)), settings_(settings), fields_(model) {
   food_shader_ = std::make_unique<ShaderProgram>(shaders::kFoodVertex, shaders::kFoodFragment, "food");
   solid_shader_ = std::make_unique<ShaderProgram>(shaders::kSolidVertex, shaders::kSolidFragment, "solid");
   piece_shader_ = std::make_unique<ShaderProgram>(shaders::kPieceVertex, shaders::kPieceFragment, "pieces");
@@ -304,10 +308,16 @@ void Renderer::use_common(ShaderProgram& p, const DrawContext& c) const {
   p.set("u_debug", mask_mode_ ? 1 : 0);
 }
 
+const AtlasTexture* Renderer::atlas_of(int clip) const {
+  if (atlases_.empty()) return nullptr;
+  return atlases_[static_cast<std::size_t>(std::clamp(clip, 0, static_cast<int>(atlases_.size()) - 1))];
+}
+
 void Renderer::draw_food(const FrameView& frame, const DrawContext& c) {
   ShaderProgram& p = *food_shader_;
   use_common(p, c);
-  const double extent = atlas_ != nullptr ? atlas_->extent_m() : 2.0 * model_.config.pan.radius_m;
+  const AtlasTexture* atlas = atlas_of(frame.clip);
+  const double extent = atlas != nullptr ? atlas->extent_m() : 2.0 * model_.config.pan.radius_m;
   p.set("u_extent", static_cast<float>(extent));
   p.set("u_anim_offset", Eigen::Vector2f(food::animation_offset_m(*frame.model, *frame.state).cast<float>()));
   p.set("u_grid_origin", Eigen::Vector2f(model_.grid_origin_m.cast<float>()));
@@ -342,26 +352,55 @@ void Renderer::draw_food(const FrameView& frame, const DrawContext& c) {
 
 void Renderer::bind_atlas(const FrameView& frame) {
   ShaderProgram& p = *food_shader_;
-  const bool has_atlas = atlas_ != nullptr && atlas_->frame_count() > 0;
+  const AtlasTexture* atlas = atlas_of(frame.clip);
+  const bool has_atlas = atlas != nullptr && atlas->frame_count() > 0;
   p.set("u_has_atlas", has_atlas ? 1 : 0);
   if (!has_atlas) return;
-  const int last = atlas_->frame_count() - 1;
+  const int last = atlas->frame_count() - 1;
   const double f = std::clamp(frame.clock_frame, 0.0, static_cast<double>(last));
   const int f0 = static_cast<int>(std::floor(f));
   p.set("u_layer0", static_cast<float>(f0));
   p.set("u_layer1", static_cast<float>(std::min(f0 + 1, last)));
   p.set("u_blend", static_cast<float>(f - f0));
-  p.set("u_height_unit_m", static_cast<float>(atlas_->height_unit_m()));
+  p.set("u_height_unit_m", static_cast<float>(atlas->height_unit_m()));
   const std::pair<Unit, unsigned> units[] = {
-      {kColorUnit, atlas_->color()}, {kHeightMapUnit, atlas_->height()}, {kDeepUnit, atlas_->color()}};
+      {kColorUnit, atlas->color()}, {kHeightMapUnit, atlas->height()}, {kDeepUnit, atlas->color()}};
   for (const auto& [unit, tex] : units) {
     glActiveTexture(GL_TEXTURE0 + unit);
     glBindTexture(GL_TEXTURE_2D_ARRAY, tex);
   }
-  glBindSampler(kDeepUnit, atlas_->mirrored_sampler());
+  glBindSampler(kDeepUnit, atlas->mirrored_sampler());
   p.set("u_color", static_cast<int>(kColorUnit));
   p.set("u_height_map", static_cast<int>(kHeightMapUnit));
   p.set("u_deep", static_cast<int>(kDeepUnit));
+  bind_fade(frame);
+}
+
+// The clip fading out (issue 17): its two frames, sampled at the same floor point through its
+// own extent and C3 offset, mixed into the top layer with weight u_fade.
+void Renderer::bind_fade(const FrameView& frame) {
+  ShaderProgram& p = *food_shader_;
+  const AtlasTexture* fading = frame.fade_clip >= 0 && frame.fade_weight > 0.0f ? atlas_of(frame.fade_clip) : nullptr;
+  if (fading == nullptr || fading->frame_count() == 0) {
+    p.set("u_fade", 0.0f);
+    return;
+  }
+  const AtlasTexture* atlas = atlas_of(frame.clip);
+  const int last = fading->frame_count() - 1;
+  const double f = std::clamp(frame.fade_frame, 0.0, static_cast<double>(last));
+  const int f0 = static_cast<int>(std::floor(f));
+  const Eigen::Vector2d shift = (food::animation_offset_m(*frame.model, *frame.state) -
+                                 food::animation_offset_m(*frame.model, *frame.state, frame.fade_clip, frame.fade_frame)) /
+                                fading->extent_m();
+  p.set("u_fade", std::min(frame.fade_weight, 1.0f));
+  p.set("u_fade_layer0", static_cast<float>(f0));
+  p.set("u_fade_layer1", static_cast<float>(std::min(f0 + 1, last)));
+  p.set("u_fade_blend", static_cast<float>(f - f0));
+  p.set("u_fade_scale", static_cast<float>(atlas->extent_m() / fading->extent_m()));
+  p.set("u_fade_shift", Eigen::Vector2f(static_cast<float>(shift.x()), static_cast<float>(-shift.y())));
+  glActiveTexture(GL_TEXTURE0 + kFadeColorUnit);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, fading->color());
+  p.set("u_fade_color", static_cast<int>(kFadeColorUnit));
 }
 
 void Renderer::draw_pieces(const DrawContext& c) {

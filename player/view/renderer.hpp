@@ -53,12 +53,18 @@ struct FrameView {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< pan -> world
   food::SpatulaInput spatula;
   double clock_frame = 0.0;  ///< the noodle clock's frame position (fraction blends two frames)
+  int clip = 0;              ///< the clip playing (index into the renderer's atlases)
+  int fade_clip = -1;        ///< the clip fading out, -1 = none (issue 17's cross-fade)
+  double fade_frame = 0.0;   ///< its frame position
+  float fade_weight = 0.0f;  ///< its share of the top layer, (0, 1]
 };
 
 class Renderer {
  public:
   /// `atlas` may be null (no animation: the food shows its base colour). Both must outlive this.
   Renderer(const food::Model& model, const AtlasTexture* atlas, RenderSettings settings);
+  /// A clip set: `atlases[k]` is clip k's (none null; empty = no animation). All must outlive this.
+  Renderer(const food::Model& model, std::vector<const AtlasTexture*> atlases, RenderSettings settings);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -89,13 +95,15 @@ class Renderer {
   void use_common(ShaderProgram& p, const DrawContext& c) const;
   void draw_food(const FrameView& frame, const DrawContext& c);
   void bind_atlas(const FrameView& frame);
+  void bind_fade(const FrameView& frame);
+  const AtlasTexture* atlas_of(int clip) const;
   void draw_pieces(const DrawContext& c);
   void draw_spatula(const FrameView& frame, const DrawContext& c);
   void draw_overlay(int width_px, int height_px);
   unsigned scene_target(unsigned framebuffer, int width_px, int height_px, int& scene_w, int& scene_h);
 
   const food::Model& model_;
-  const AtlasTexture* atlas_;
+  std::vector<const AtlasTexture*> atlases_;  ///< [clips], or empty without an atlas
   RenderSettings settings_;
   FoodFields fields_;
   std::vector<float> points_;  ///< [3 x particles] scratch, reserved once

@@ -93,6 +93,13 @@ uniform int u_has_atlas;
 uniform float u_layer0;
 uniform float u_layer1;
 uniform float u_blend;
+uniform sampler2DArray u_fade_color;  // the clip fading out (a switch between clips), same layout
+uniform float u_fade;                 // its weight, 0 = no fade
+uniform float u_fade_layer0;
+uniform float u_fade_layer1;
+uniform float u_fade_blend;
+uniform float u_fade_scale;           // this clip's extent over the fading clip's
+uniform vec2 u_fade_shift;            // C3 offset difference, in the fading clip's texture units
 uniform float u_height_unit_m;  // metres per normalised height
 uniform float u_extent;
 uniform float u_relief_m;       // deepest a gap between strands appears
@@ -132,9 +139,17 @@ vec2 relief_hit(vec2 st0, vec2 par) {
   return st0 + par * d;
 }
 
-// The top layer: the clock's two frames blended by its fraction.
+// The top layer: the clock's two frames blended by its fraction; while clips switch by a fade,
+// mixed with the fading clip's frames by premultiplied alpha, so where one clip has a strand and
+// the other a gap the strand thins out in its own colour instead of turning dark.
 vec4 top_color(vec2 st) {
-  return mix(texture(u_color, vec3(st, u_layer0)), texture(u_color, vec3(st, u_layer1)), u_blend);
+  vec4 c = mix(texture(u_color, vec3(st, u_layer0)), texture(u_color, vec3(st, u_layer1)), u_blend);
+  if (u_fade <= 0.0) return c;
+  vec2 sf = vec2(0.5) + (st - vec2(0.5)) * u_fade_scale + u_fade_shift;
+  vec4 o = mix(texture(u_fade_color, vec3(sf, u_fade_layer0)), texture(u_fade_color, vec3(sf, u_fade_layer1)), u_fade_blend);
+  float a = mix(c.a, o.a, u_fade);
+  vec3 rgb = mix(c.rgb * c.a, o.rgb * o.a, u_fade);
+  return vec4(a > 0.0 ? rgb / a : c.rgb, a);
 }
 
 // The lower layer: the same frame turned about the pan's centre, seen deeper through the gaps.
