@@ -4,6 +4,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -211,4 +212,116 @@ TEST_CASE("with no Wii Remote the player keeps running and shows the connect not
   }
   CHECK(bright_text > 100);  // the notice's letters
   CHECK(bright_plain == 0);
+}
+
+// ---- issue 17: a clip set -------------------------------------------------------------------
+
+namespace {
+
+using np::atlas::MotionAxis;
+using np::atlas::MotionDescriptor;
+using np::atlas::MotionKind;
+using np::atlas::MotionSense;
+
+/// rest (cream strands) and swing_x (rosy, denser strands), 12 frames each; with `transitions`,
+/// every 3rd frame of each looks like frame f + 1 of the other.
+fs::path write_set(const fs::path& dir, bool transitions) {
+  np::test::TinyAtlasSpec rest;
+  np::test::TinyAtlasSpec swing;
+  swing.strands = 11;
+  swing.strand_bgr = {150, 150, 240};
+  std::vector<np::atlas::SetTransition> t;
+  for (int from = 0; transitions && from < 2; ++from)
+    for (int f = 0; f < 12; f += 3) t.push_back({from, f, 1 - from, (f + 1) % 12, 0.25 + 0.01 * f});
+  return np::test::write_tiny_set(dir, {{"rest", rest, MotionDescriptor{}},
+                                        {"swing_x", swing, MotionDescriptor{MotionKind::kSwing, MotionAxis::kX, MotionSense::kNone, 1.5, 0.1}}},
+                                  t);
+}
+
+int frame_of_switch(const std::string& out) {
+  const auto at = out.find("switch t=");
+  if (at == std::string::npos) return -1;
+  return static_cast<int>(std::lround(std::stod(out.substr(at + 9)) * 60.0)) - 1;  // frame k ends at (k + 1) / 60 s
+}
+
+}  // namespace
+
+TEST_CASE("a set: swinging switches to the swing clip through a transition, logged, bit-identical twice", "[e2e][player]") {
+  np::test::TempDir dir("player-set");
+  const fs::path set = write_set(dir / "set", true);
+  const auto a = play(set, "replay:" + trace("swing_x"), 110, dir / "a", {"--stats"});
+  INFO(a.err << a.out);
+  REQUIRE(a.exit_code == 0);
+  for (const char* row : {"recognition", "switching", "switches 1", "rest -> swing_x", "transition cost 0.2", "clip swing_x"})
+    CHECK(a.out.find(row) != std::string::npos);
+  const auto b = play(set, "replay:" + trace("swing_x"), 110, dir / "b");
+  REQUIRE(b.exit_code == 0);
+  const int k = frame_of_switch(a.out);
+  REQUIRE(k > 0);
+  REQUIRE(k < 108);
+  for (int f : {0, k - 1, k, k + 1, 109}) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", f);
+    const std::string pa = read_file(dir / "a" / name);
+    REQUIRE_FALSE(pa.empty());
+    CHECK(pa == read_file(dir / "b" / name));
+  }
+}
+
+TEST_CASE("a set without transitions cross-fades: no black and no doubled frame", "[e2e][player]") {
+  np::test::TempDir dir("player-fade");
+  const fs::path set = write_set(dir / "set", false);
+  const auto r = play(set, "replay:" + trace("swing_x"), 120, dir / "f", {"--stats"});
+  INFO(r.out);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find(" fade") != std::string::npos);
+  const int k = frame_of_switch(r.out);
+  REQUIRE(k > 0);
+  // Strand pixels (bright: either clip's colour) and dark food pixels before, half way through
+  // and after the 0.4 s (24-frame) fade.
+  const auto count = [&](int f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", f);
+    const cv::Mat img = cv::imread((dir / "f" / name).string(), cv::IMREAD_COLOR);
+    REQUIRE_FALSE(img.empty());
+    int bright = 0;
+    for (int y = 0; y < img.rows; ++y)
+      for (int x = 0; x < img.cols; ++x) bright += img.at<cv::Vec3b>(y, x)[2] > 150;
+    return bright;
+  };
+  const int before = count(k - 1), mid = count(k + 12), after = count(std::min(k + 26, 119));
+  INFO("strand pixels before " << before << ", mid-fade " << mid << ", after " << after);
+  CHECK(mid >= 0.8 * std::min(before, after));  // never darker than the clips it blends
+  CHECK(mid <= 1.2 * std::max(before, after));  // never both at full strength
+}
+
+TEST_CASE("a bad set is exit 2 with one line naming set.json and the key", "[e2e][player]") {
+  np::test::TempDir dir("player-badset");
+  const fs::path set = write_set(dir / "set", true);
+  const std::string idle = "replay:" + trace("idle");
+  const std::string json = read_file(set / "set.json");
+
+  { std::ofstream(set / "set.json", std::ios::trunc) << json.substr(0, json.size() / 2); }
+  const auto truncated = play(set, idle, 2, {});
+  CHECK(truncated.exit_code == 2);
+  CHECK(line_count(truncated.err) == 1);
+  CHECK(truncated.err.find("set.json") != std::string::npos);
+
+  // The second clip's atlas re-rendered with fewer frames than set.json says.
+  { std::ofstream(set / "set.json", std::ios::trunc) << json; }
+  fs::remove_all(set / "swing_x" / "atlas");
+  np::test::TinyAtlasSpec fewer;
+  fewer.frame_count = 8;
+  np::test::write_tiny_atlas(set / "swing_x" / "atlas", fewer);
+  const auto mismatch = play(set, idle, 2, {});
+  CHECK(mismatch.exit_code == 2);
+  CHECK(line_count(mismatch.err) == 1);
+  CHECK(mismatch.err.find("set.json") != std::string::npos);
+  CHECK(mismatch.err.find("clips[1].frame_count") != std::string::npos);
+
+  fs::remove_all(set / "swing_x" / "atlas");
+  const auto missing = play(set, idle, 2, {});
+  CHECK(missing.exit_code == 2);
+  CHECK(line_count(missing.err) == 1);
+  CHECK(missing.err.find("clips[1].atlas") != std::string::npos);
 }

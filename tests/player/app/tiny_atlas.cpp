@@ -45,7 +45,7 @@ std::filesystem::path write_tiny_atlas(const std::filesystem::path& dir, const T
         const cv::Point2d nrm(-dir.y, dir.x);
         const cv::Point2d a = cv::Point2d(c, c) + nrm * off - dir * (0.5 * spec.length * spec.frame_px);
         const cv::Point2d b = cv::Point2d(c, c) + nrm * off + dir * (0.5 * spec.length * spec.frame_px);
-        cv::line(color, origin + cv::Point(a), origin + cv::Point(b), cv::Scalar(180, 238, 245, 255), spec.strand_px, cv::LINE_8);
+        cv::line(color, origin + cv::Point(a), origin + cv::Point(b), cv::Scalar(spec.strand_bgr[0], spec.strand_bgr[1], spec.strand_bgr[2], 255), spec.strand_px, cv::LINE_8);
       }
     }
     char name[64];
@@ -66,6 +66,25 @@ std::filesystem::path write_tiny_atlas(const std::filesystem::path& dir, const T
   }
   m.centroid_uv.assign(static_cast<std::size_t>(spec.frame_count), {0.5, 0.5});
   atlas::write_manifest(m, dir);
+  return dir;
+}
+
+std::filesystem::path write_tiny_set(const std::filesystem::path& dir, const std::vector<TinySetClip>& clips,
+                                     const std::vector<atlas::SetTransition>& transitions) {
+  atlas::SetManifest m;
+  m.name = "tiny";
+  for (const TinySetClip& c : clips) {
+    write_tiny_atlas(dir / c.name / "atlas", c.atlas);
+    atlas::SetClip sc;
+    sc.name = c.name;
+    sc.atlas = c.name + "/atlas";
+    sc.frame_count = c.atlas.frame_count;
+    sc.fps = c.atlas.fps;
+    sc.motion = c.motion;
+    m.clips.push_back(sc);
+  }
+  m.transitions = transitions;
+  atlas::write_set_manifest(m, dir);
   return dir;
 }
 

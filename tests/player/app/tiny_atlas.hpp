@@ -5,7 +5,12 @@
 /// strands turned by k * 360/frame_count degrees on a transparent background, so both the
 /// strands' colour and the frame index are visible in rendered pixels.
 
+#include <array>
 #include <filesystem>
+#include <string>
+#include <vector>
+
+#include "atlas/set_manifest.hpp"
 
 namespace np::test {
 
@@ -19,7 +24,20 @@ struct TinyAtlasSpec {
   int strands = 7;         ///< parallel strands across the frame, frame_px / (strands + 2) apart
   int strand_px = 3;       ///< drawn width of a strand
   double length = 0.9;     ///< strand length as a fraction of the frame side
+  std::array<int, 3> strand_bgr{180, 238, 245};  ///< strand colour (cream)
 };
+
+/// One clip of a tiny set: its name, atlas and motion descriptor.
+struct TinySetClip {
+  std::string name;
+  TinyAtlasSpec atlas;
+  atlas::MotionDescriptor motion;
+};
+
+/// Writes a clip set into `dir`: each clip's tiny atlas under dir/NAME/atlas and set.json
+/// (atlas/set_manifest.hpp) listing them and `transitions`. Returns `dir`.
+std::filesystem::path write_tiny_set(const std::filesystem::path& dir, const std::vector<TinySetClip>& clips,
+                                     const std::vector<atlas::SetTransition>& transitions);
 
 /// Writes the atlas into `dir` (created) and returns `dir`.
 std::filesystem::path write_tiny_atlas(const std::filesystem::path& dir, const TinyAtlasSpec& spec = {});
