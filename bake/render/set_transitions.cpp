@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "atlas/diagnostics.hpp"
+#include "atlas/interrupt.hpp"
 
 namespace np::render {
 namespace {
@@ -185,6 +186,7 @@ std::vector<atlas::SetTransition> find_set_transitions(const std::vector<SetClip
   std::vector<std::vector<atlas::SetTransition>> found(pairs.size());
   const auto work = [&](std::size_t first, std::size_t stride) {
     for (std::size_t p = first; p < pairs.size(); p += stride) {
+      if (interrupt_requested()) return;  // the caller sees the flag and writes nothing
       const auto [a, b] = pairs[p];
       const SetClipFeatures& fa = clips[static_cast<std::size_t>(a)];
       const SetClipFeatures& fb = clips[static_cast<std::size_t>(b)];

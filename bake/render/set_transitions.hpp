@@ -57,7 +57,7 @@ double set_transition_cost(const SetClipFeatures& a, int k, const SetClipFeature
 /// Every kept transition between the clips (indices into `clips`), sorted by (from_clip,
 /// from_frame, cost, to_clip, to_frame) as set.json wants. Work is split over `threads`
 /// workers by fixed clip pairs; the result does not depend on `threads`. All clips must have
-/// the same mass count.
+/// the same mass count. Stops early, with a partial list, once np::interrupt_requested().
 std::vector<atlas::SetTransition> find_set_transitions(const std::vector<SetClipFeatures>& clips,
                                                        const SetTransitionOptions& options, int threads);
 

@@ -210,6 +210,16 @@ bool bake_clip(SetRun& run, std::size_t i) {
   return true;
 }
 
+void fail(SetRun& run, const UserError& e) {
+  const std::lock_guard<std::mutex> lock(run.mu);
+  if (e.code() == ExitCode::kInterrupted) {
+    run.interrupted = true;
+  } else if (!run.failure) {
+    run.failure = e;
+    request_interrupt();  // the other clips stop at their next frame and keep a checkpoint
+  }
+}
+
 // Clips are taken in set order from a shared counter: which worker bakes a clip changes
 // nothing in its files, so this needs no fixed assignment.
 void worker(SetRun& run) {
@@ -224,13 +234,10 @@ void worker(SetRun& run) {
         return;
       }
     } catch (const UserError& e) {
-      const std::lock_guard<std::mutex> lock(run.mu);
-      if (e.code() == ExitCode::kInterrupted) {
-        run.interrupted = true;
-      } else if (!run.failure) {
-        run.failure = e;
-        request_interrupt();  // the other clips stop at their next frame and keep a checkpoint
-      }
+      fail(run, e);
+      return;
+    } catch (const std::exception& e) {  // out of memory, say: still one line and the others stop
+      fail(run, UserError(ExitCode::kRuntime, "error: clip '" + run.set.set.clips[i].name + "': " + e.what()));
       return;
     }
   }
@@ -243,12 +250,12 @@ int all_threads() { return std::max(1, static_cast<int>(std::thread::hardware_co
 std::vector<atlas::SetTransition> cross_transitions(const LoadedSet& ls, const fs::path& out, int threads) {
   std::vector<render::SetClipFeatures> features;
   for (std::size_t i = 0; i < ls.set.clips.size(); ++i) {
-    if (interrupt_requested()) throw UserError(ExitCode::kInterrupted, "bake set: interrupted before the transitions; rerun to finish the set");
+    if (interrupt_requested()) throw UserError(ExitCode::kInterrupted, "set interrupted before the transitions; run the same bake set again to finish it");
     const clip::Clip c = clip::read_clip((out / ls.set.clips[i].name / "clip.h5").string());
     features.push_back(render::set_clip_features(c, ls.set.clips[i].render.first_frame, ls.atlas_frames[i]));
   }
   std::vector<atlas::SetTransition> t = render::find_set_transitions(features, ls.set.transitions, threads);
-  if (interrupt_requested()) throw UserError(ExitCode::kInterrupted, "bake set: interrupted during the transitions; rerun to finish the set");
+  if (interrupt_requested()) throw UserError(ExitCode::kInterrupted, "set interrupted during the transitions; run the same bake set again to finish it");
   if (t.size() > static_cast<std::size_t>(atlas::kMaxSetTransitions)) {
     const SourcePos p = ls.set.where.at("transitions");
     throw UserError(ExitCode::kBadInput,
