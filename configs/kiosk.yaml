@@ -3,7 +3,10 @@
 # section below belongs to player-model (docs/player-model.md documents every key).
 
 # --- app: the kiosk program (player-app; docs/player.md documents every key) ---
-atlas: ../data/atlas                # relative to this file; `player --atlas DIR` overrides
+# What plays on the food: a clip set (a directory with set.json; the visitor's motion picks the
+# clip) or a single atlas directory (a set of one). Relative to this file; `player --atlas DIR`
+# overrides. Left out, the player plays the shipped set data/set when it exists, else data/atlas.
+# atlas: ../data/set
 display:
   fullscreen: true
   display: 0                        # monitor index
@@ -108,3 +111,21 @@ model:
     worked_rate: 1.5
     smoothing_s: 0.25
     transition_probability: 0.3
+  recognition:                      # the visitor's motion (docs/player-model.md, "Recognising the motion")
+    window_s: 1.2                   # sliding window, s
+    rest_accel_m_s2: 1.0            # pan acceleration RMS below this: no swing or circle
+    circle_ratio: 0.35              # minor / major principal variance at or above this: a circle
+    loud_accel_m_s2: 3.0            # |a| above this is loud (bursts)
+    quiet_s: 0.25                   # quiet this long on both sides of a burst
+    burst_max_s: 0.5                # a jerk's burst is at most this long
+    jerk_crest: 2.2                 # ... and its peak at least this many window RMS
+    jerk_hold_s: 2.5                # a jerk stays recognised this long after its burst
+    spatula_min_turns: 0.25         # net turns of the spatula about the axis in the window: a circle
+    spatula_active_share: 0.6       # share of the window the spatula must be in the food
+    spatula_min_radius_m: 0.03      # its angle counts only this far from the axis
+  switching:                        # choosing the clip of a set (docs/player-model.md, "Choosing and switching")
+    dwell_s: 0.3                    # a new best clip must win this long
+    min_play_s: 1.0                 # a clip plays at least this long
+    reach_s: 0.5                    # set transitions on the cursor's path this far ahead
+    fade_s: 0.4                     # cross-fade when none is in reach
+    max_cost: 2.0                   # set transitions dearer than this (noodle diameters) are never taken

@@ -12,6 +12,8 @@ The pan's displacement p(t) is scripted, and a(t) = p''(t) in closed form:
   circle   p = R (cos wt, sin wt), counter-clockwise seen from above, f = 1.2 Hz, R = 0.12 m (0.7 g)
   toss     p_y = A exp(-u^2 / 2), u = (t - t_k) / s: a quick jerk forward and back, A = 0.05 m,
            s = 0.06 s (peak 1.4 g), t_k = 0.6, 2.6, 4.6, 6.6 s (every 2 s; this trace runs 8 s)
+  tour     the demo's 18 s visit: rest to 2 s, swing_x to 6 s, circle to 10 s, tosses at 10.6,
+           12.6 and 14.6 s, rest to the end (each motion starting at its own phase 0)
 
 Swings and circles stay above half a g so the tilt filter's gravity gate (input.filter.gravity_band
 0.12) never mistakes them for a tilt. One count of deterministic noise (a fixed cycle, as in
@@ -64,6 +66,26 @@ def toss(amp, sigma, centres):
     return accel
 
 
+def shifted(accel, begin, end):
+    """accel(t - begin + START_S) on [begin, end), zero elsewhere: a motion placed in a tour."""
+
+    def a(t):
+        return accel(t - begin + START_S) if begin <= t < end else (0.0, 0.0)
+
+    return a
+
+
+def tour():
+    parts = [shifted(swing(0, 1.5, 0.10), 2.0, 6.0), shifted(circle(1.2, 0.12), 6.0, 10.0),
+             toss(0.05, 0.06, [10.6, 12.6, 14.6])]
+
+    def a(t):
+        xs = [p(t) for p in parts]
+        return (sum(x[0] for x in xs), sum(x[1] for x in xs))
+
+    return a
+
+
 def write(name, comment, accel, duration_s=DURATION_S):
     path = os.path.join(os.path.dirname(os.path.abspath(__file__)), name + ".trace")
     lines = ["noodlepan-trace 1", "dt_s 0.0166666666666666664", "# " + name + ": " + comment]
@@ -87,6 +109,7 @@ def main():
           circle(1.2, 0.12))
     write("toss", "scripted Wii Remote tossed forward and back every 2 s, 0.05 m (make_motion_traces.py)",
           toss(0.05, 0.06, [0.6, 2.6, 4.6, 6.6]), 8.0)
+    write("tour", "scripted visit: rest, swing_x, circle, tosses, rest (make_motion_traces.py)", tour(), 18.0)
 
 
 if __name__ == "__main__":
