@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "atlas/diagnostics.hpp"
@@ -54,13 +55,16 @@ double tool_speed_m_s(const sim::ToolSpec& t) {
 }
 
 /// Energy scale of the scene, J: all noodles falling from the highest start and moving at the
-/// fastest tool speed plus 1 m/s. A physical run stays far below kRunawayFactor times this.
+/// fastest tool speed (plus the pan's) plus 1 m/s. A physical run stays far below kRunawayFactor times this.
 double energy_scale_j(const sim::ModelSpec& spec, const sim::State& initial) {
   const double total_kg = spec.noodles.mass_kg * spec.noodles.count;
   double top_m = spec.pan.wall_height_m;
   for (Eigen::Index i = 0; i < initial.x.cols(); ++i) top_m = std::max(top_m, initial.x(2, i));
   double v = 1.0;
   for (const sim::ToolSpec& t : spec.tools) v = std::max(v, 1.0 + tool_speed_m_s(t));
+  // A moving pan adds its own speed, up to the validated 2 m/s plus a tilt's rim speed (10 rad/s
+  // at the rim of a 0.2 m pan).
+  if (!spec.pan.motion.empty()) v += 2.0 + 10.0 * spec.pan.radius_m;
   return total_kg * (spec.solver.gravity_m_s2 * top_m + v * v);
 }
 
@@ -127,11 +131,18 @@ struct FrameBuffers {
     positions.resize(static_cast<std::size_t>(s.x.size()));
     tools.resize(static_cast<std::size_t>(s.tool.size()));
     std::transform(s.x.data(), s.x.data() + s.x.size(), positions.begin(), [](double v) { return static_cast<float>(v); });
-    std::transform(s.tool.data(), s.tool.data() + s.tool.size(), tools.begin(),
-                   [](double v) { return static_cast<float>(v); });
+    // Tools and positions are recorded in the world; the pan's pose says where the pan was.
+    const double t = static_cast<double>(s.step) * sim::step_dt_s(model);
+    const sim::PanPose pose = sim::pan_pose(model, t);
+    for (Eigen::Index k = 0; k < s.tool.cols(); ++k) {
+      const Eigen::Vector3d foot = pose.to_world(s.tool.col(k));
+      for (int a = 0; a < 3; ++a) tools[static_cast<std::size_t>(3 * k + a)] = static_cast<float>(foot[a]);
+    }
     const Eigen::Vector3d c = sim::centroid(s);
     clip::FrameRecord r;
-    r.time_s = static_cast<double>(s.step) * sim::step_dt_s(model);
+    r.time_s = t;
+    const Eigen::Quaterniond q(pose.R);
+    r.pan_pose = {pose.d.x(), pose.d.y(), pose.d.z(), q.w(), q.x(), q.y(), q.z()};
     r.positions = positions;
     r.tools = tools;
     r.centroid = {static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())};

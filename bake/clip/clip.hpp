@@ -63,6 +63,9 @@ struct Clip {
   void pan_frame_positions(int f, float* out) const;
   /// Frame f's centroid in the pan's frame.
   std::array<double, 3> pan_frame_centroid(int f) const;
+  /// Rewrites positions, tools and centroids into the pan's frame and drops the pose: the clip
+  /// then reads as if its pan had stood still (what the renderer draws).
+  void to_pan_frame();
   /// Pointer to frame f's [P x 3] positions.
   const float* frame_positions(int f) const {
     return positions.data() + static_cast<std::size_t>(f) * static_cast<std::size_t>(mass_count()) * 3;

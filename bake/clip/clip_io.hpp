@@ -54,6 +54,7 @@ struct FrameRecord {
   std::span<const float> positions;   ///< [P x 3] m
   std::span<const float> tools;       ///< [T x 3] m
   std::array<float, 3> centroid{};    ///< m
+  std::array<double, 7> pan_pose{0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0};  ///< x y z m, quaternion w x y z
   std::int32_t contacts = 0;
   double kinetic_energy = 0.0;        ///< J
   float max_strain = 0.0f;

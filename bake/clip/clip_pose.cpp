@@ -1,5 +1,6 @@
 // The clip's pan-frame views: positions as they lie in the pan, from the world positions and
 // the pan's per-frame pose (docs/clip-format.md, /frames/pan_pose).
+#include <algorithm>
 #include <cstddef>
 
 #include "bake/clip/clip.hpp"
@@ -17,7 +18,7 @@ std::array<double, 3> inverse_rotate(const double* q, const std::array<double, 3
   return {v[0] + w * tx + (y * tz - z * ty), v[1] + w * ty + (z * tx - x * tz), v[2] + w * tz + (x * ty - y * tx)};
 }
 
-std::array<double, 3> to_pan_frame(const double* pose, double px, double py, double pz) {
+std::array<double, 3> pose_to_pan(const double* pose, double px, double py, double pz) {
   return inverse_rotate(pose + 3, {px - pose[0], py - pose[1], pz - pose[2]});
 }
 
@@ -32,7 +33,7 @@ void Clip::pan_frame_positions(int f, float* out) const {
   }
   const double* pose = pan_pose.data() + static_cast<std::size_t>(f) * 7;
   for (std::size_t i = 0; i < n; ++i) {
-    const auto p = to_pan_frame(pose, src[3 * i], src[3 * i + 1], src[3 * i + 2]);
+    const auto p = pose_to_pan(pose, src[3 * i], src[3 * i + 1], src[3 * i + 2]);
     for (int k = 0; k < 3; ++k) out[3 * i + static_cast<std::size_t>(k)] = static_cast<float>(p[static_cast<std::size_t>(k)]);
   }
 }
@@ -40,7 +41,30 @@ void Clip::pan_frame_positions(int f, float* out) const {
 std::array<double, 3> Clip::pan_frame_centroid(int f) const {
   const float* c = centroid.data() + static_cast<std::size_t>(f) * 3;
   if (pan_pose.empty()) return {c[0], c[1], c[2]};
-  return to_pan_frame(pan_pose.data() + static_cast<std::size_t>(f) * 7, c[0], c[1], c[2]);
+  return pose_to_pan(pan_pose.data() + static_cast<std::size_t>(f) * 7, c[0], c[1], c[2]);
+}
+
+void Clip::to_pan_frame() {
+  if (pan_pose.empty()) return;
+  const std::size_t frames = static_cast<std::size_t>(frame_count());
+  const std::size_t per_positions = static_cast<std::size_t>(mass_count()) * 3;
+  const std::size_t per_tools = frames == 0 ? 0 : tools.size() / frames;
+  std::vector<float> moved(per_positions);
+  for (std::size_t f = 0; f < frames; ++f) {
+    pan_frame_positions(static_cast<int>(f), moved.data());
+    std::copy(moved.begin(), moved.end(), positions.begin() + static_cast<std::ptrdiff_t>(f * per_positions));
+    const double* pose = pan_pose.data() + f * 7;
+    for (std::size_t k = 0; k + 2 < per_tools; k += 3) {
+      float* t = tools.data() + f * per_tools + k;
+      const auto p = pose_to_pan(pose, t[0], t[1], t[2]);
+      for (std::size_t a = 0; a < 3; ++a) t[a] = static_cast<float>(p[a]);
+    }
+    if (centroid.size() == frames * 3) {
+      const auto c = pan_frame_centroid(static_cast<int>(f));
+      for (std::size_t a = 0; a < 3; ++a) centroid[f * 3 + a] = static_cast<float>(c[a]);
+    }
+  }
+  pan_pose.clear();
 }
 
 }  // namespace np::clip

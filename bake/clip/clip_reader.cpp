@@ -1,4 +1,5 @@
 // read_clip: loads and checks a whole clip.h5 (docs/clip-format.md).
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -48,10 +49,12 @@ class Reader {
            "pass a clip.h5 written by 'bake simulate'");
     }
     const std::optional<std::int64_t> version = h5::read_attr_int(f, "format_version");
-    if (!version || *version != kFormatVersion) {
+    if (!version || *version < kOldestFormatVersion || *version > kFormatVersion) {
       fail("/", "unsupported format_version " + (version ? std::to_string(*version) : std::string("(missing)")),
-           "this bake reads version " + std::to_string(kFormatVersion) + "; use a matching bake or bake the clip again");
+           "this bake reads versions " + std::to_string(kOldestFormatVersion) + " to " + std::to_string(kFormatVersion) +
+               "; use a matching bake or bake the clip again");
     }
+    version_ = static_cast<int>(*version);
     if (h5::read_attr_int(f, "complete").value_or(0) != 1) {
       fail("/", "the bake writing this clip did not finish",
            "continue it with 'bake simulate SCENE.yaml -o CLIP.h5 --resume'");
@@ -129,6 +132,10 @@ class Reader {
     expect_shape("/frames/tools", d, {F, d[1], 3}, f_why);
     c.centroid = read<float>("/frames/centroid", H5T_NATIVE_FLOAT, H5T_FLOAT, 2, d);
     expect_shape("/frames/centroid", d, {F, 3}, f_why);
+    if (version_ >= 2) {  // version 1 had no pan pose: its pan stood still at the origin
+      c.pan_pose = read<double>("/frames/pan_pose", H5T_NATIVE_DOUBLE, H5T_FLOAT, 2, d);
+      expect_shape("/frames/pan_pose", d, {F, 7}, f_why);
+    }
     c.stats.contacts = read<std::int32_t>("/frames/stats/contacts", H5T_NATIVE_INT32, H5T_INTEGER, 1, d);
     expect_shape("/frames/stats/contacts", d, {F}, f_why);
     c.stats.kinetic_energy = read<double>("/frames/stats/kinetic_energy", H5T_NATIVE_DOUBLE, H5T_FLOAT, 1, d);
@@ -168,6 +175,7 @@ class Reader {
 
   std::string path_;
   h5::Id file_;
+  int version_ = kFormatVersion;
 };
 
 }  // namespace
@@ -205,6 +213,7 @@ void write_clip(const Clip& clip, const std::string& path) {
     fr.positions = std::span<const float>(clip.positions.data() + fi * P * 3, P * 3);
     fr.tools = std::span<const float>(clip.tools.data() + fi * T * 3, T * 3);
     fr.centroid = {clip.centroid[fi * 3], clip.centroid[fi * 3 + 1], clip.centroid[fi * 3 + 2]};
+    if (!clip.pan_pose.empty()) std::copy_n(clip.pan_pose.data() + fi * 7, 7, fr.pan_pose.begin());
     fr.contacts = clip.stats.contacts[fi];
     fr.kinetic_energy = clip.stats.kinetic_energy[fi];
     fr.max_strain = clip.stats.max_strain[fi];

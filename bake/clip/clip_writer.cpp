@@ -123,7 +123,7 @@ struct ClipWriter::Impl {
   std::filesystem::path path;
   ClipHeader header;
   h5::Id file;
-  h5::Id time, positions, tools, centroid, contacts, kinetic_energy, max_strain, interpenetrations;
+  h5::Id time, positions, tools, centroid, pan_pose, contacts, kinetic_energy, max_strain, interpenetrations;
   std::int64_t frames = 0;
   std::optional<Checkpoint> resumed;
 
@@ -140,6 +140,7 @@ struct ClipWriter::Impl {
     positions = open("/frames/positions");
     tools = open("/frames/tools");
     centroid = open("/frames/centroid");
+    pan_pose = open("/frames/pan_pose");
     contacts = open("/frames/stats/contacts");
     kinetic_energy = open("/frames/stats/kinetic_energy");
     max_strain = open("/frames/stats/max_strain");
@@ -186,11 +187,12 @@ struct ClipWriter::Impl {
     positions = create_frames_dataset(fg, "positions", H5T_IEEE_F32LE, {P, 3}, 1, true);
     tools = create_frames_dataset(fg, "tools", H5T_IEEE_F32LE, {T, 3}, 64, false);
     centroid = create_frames_dataset(fg, "centroid", H5T_IEEE_F32LE, {3}, 256, false);
+    pan_pose = create_frames_dataset(fg, "pan_pose", H5T_IEEE_F64LE, {7}, 256, false);
     contacts = create_frames_dataset(sg, "contacts", H5T_STD_I32LE, {}, 256, false);
     kinetic_energy = create_frames_dataset(sg, "kinetic_energy", H5T_IEEE_F64LE, {}, 256, false);
     max_strain = create_frames_dataset(sg, "max_strain", H5T_IEEE_F32LE, {}, 256, false);
     interpenetrations = create_frames_dataset(sg, "interpenetrations", H5T_STD_I32LE, {}, 256, false);
-    if (!time || !positions || !tools || !centroid || !contacts || !kinetic_energy || !max_strain ||
+    if (!time || !positions || !tools || !centroid || !pan_pose || !contacts || !kinetic_energy || !max_strain ||
         !interpenetrations) {
       fail_write(path, "/frames", "cannot create the frame datasets");
     }
@@ -199,6 +201,7 @@ struct ClipWriter::Impl {
          h5::write_attr(tools.get(), "units", std::string("m")) &&
          h5::write_attr(tools.get(), "radius_m", h.tool_radius_m) &&
          h5::write_attr(centroid.get(), "units", std::string("m")) &&
+         h5::write_attr(pan_pose.get(), "layout", std::string("x_m y_m z_m qw qx qy qz")) &&
          h5::write_attr(kinetic_energy.get(), "units", std::string("J"));
     if (!ok) fail_write(path, "/frames", "cannot write the frame dataset attributes");
   }
@@ -244,6 +247,7 @@ void ClipWriter::append(const FrameRecord& fr) {
                   write_row(m.positions.get(), H5T_NATIVE_FLOAT, f, fr.positions.data()) &&
                   write_row(m.tools.get(), H5T_NATIVE_FLOAT, f, fr.tools.data()) &&
                   write_row(m.centroid.get(), H5T_NATIVE_FLOAT, f, fr.centroid.data()) &&
+                  write_row(m.pan_pose.get(), H5T_NATIVE_DOUBLE, f, fr.pan_pose.data()) &&
                   write_row(m.contacts.get(), H5T_NATIVE_INT32, f, &fr.contacts) &&
                   write_row(m.kinetic_energy.get(), H5T_NATIVE_DOUBLE, f, &fr.kinetic_energy) &&
                   write_row(m.max_strain.get(), H5T_NATIVE_FLOAT, f, &fr.max_strain) &&
@@ -256,7 +260,7 @@ void ClipWriter::close() {
   if (!impl_ || !impl_->file) return;
   Impl& m = *impl_;
   const bool flushed = H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL) >= 0;
-  for (h5::Id* id : {&m.time, &m.positions, &m.tools, &m.centroid, &m.contacts, &m.kinetic_energy, &m.max_strain,
+  for (h5::Id* id : {&m.time, &m.positions, &m.tools, &m.centroid, &m.pan_pose, &m.contacts, &m.kinetic_energy, &m.max_strain,
                      &m.interpenetrations}) {
     id->reset();
   }
@@ -390,7 +394,7 @@ ClipWriter ClipWriter::resume(const std::filesystem::path& path) {
   impl->open_frame_datasets();
   h.tool_radius_m = h5::read_attr_double(impl->tools.get(), "radius_m").value_or(0.0);
   Checkpoint cp = read_checkpoint_group(path, f);
-  for (h5::Id* id : {&impl->time, &impl->positions, &impl->tools, &impl->centroid, &impl->contacts,
+  for (h5::Id* id : {&impl->time, &impl->positions, &impl->tools, &impl->centroid, &impl->pan_pose, &impl->contacts,
                      &impl->kinetic_energy, &impl->max_strain, &impl->interpenetrations}) {
     const std::vector<hsize_t> d = h5::dims(id->get());
     if (d.empty() || static_cast<std::int64_t>(d[0]) < cp.frame_count) {

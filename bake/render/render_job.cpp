@@ -44,6 +44,7 @@ void keep_frames(clip::Clip& c, const RenderJob& job) {
   cut(c.positions, per(c.positions));
   cut(c.tools, per(c.tools));
   cut(c.centroid, per(c.centroid));
+  cut(c.pan_pose, per(c.pan_pose));
   cut(c.stats.contacts, per(c.stats.contacts));
   cut(c.stats.kinetic_energy, per(c.stats.kinetic_energy));
   cut(c.stats.max_strain, per(c.stats.max_strain));
@@ -84,6 +85,7 @@ RenderReport run_render(const RenderJob& job, ProgressMode progress, bool quiet,
     fail_input(job.clip, "/frames/time_s", "the clip has no frames", "bake it again with a positive scene.duration_s");
   }
   keep_frames(clip, job);
+  clip.to_pan_frame();  // the atlas shows the noodles as they lie in the pan
   Diagnostics diag;
   const bake::RenderSettings settings = bake::render_settings_from_scene_text(clip.scene_yaml, job.clip, diag);
   if (!diag.empty()) {

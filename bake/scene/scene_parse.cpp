@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "bake/scene/scene.hpp"
 
@@ -29,11 +30,69 @@ void read_surface(MapReader r, double& restitution, double& friction) {
   r.finish();
 }
 
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// start_s, ramp_s, stop_s and phase_deg of a periodic component.
+void read_timing(MapReader& r, sim::PanMotion& c) {
+  c.frequency_hz = r.required_number("frequency_hz", Range::positive());
+  c.phase_rad = kDeg * r.number("phase_deg", 0.0, Range::between(-360.0, 360.0));
+  c.start_s = r.number("start_s", c.start_s, Range::non_negative());
+  c.ramp_s = r.number("ramp_s", c.ramp_s, Range::non_negative());
+  if (r.has("stop_s")) c.stop_s = r.number("stop_s", c.stop_s, Range::positive());
+}
+
+void read_sine(MapReader& r, sim::PanMotion& c) {
+  const std::string axis = r.choice("axis", "x", {"x", "y", "tilt_x", "tilt_y"});
+  c.channel = axis == "x" ? sim::PanChannel::kX
+              : axis == "y" ? sim::PanChannel::kY
+              : axis == "tilt_x" ? sim::PanChannel::kTiltX
+                                 : sim::PanChannel::kTiltY;
+  // Translations take metres and tilts degrees; the other unit's key is unknown (and reported).
+  if (axis == "x" || axis == "y") {
+    c.amplitude = r.required_number("amplitude_m", Range::non_negative());
+  } else {
+    c.amplitude = kDeg * r.required_number("amplitude_deg", Range::between(0.0, 90.0));
+  }
+  read_timing(r, c);
+}
+
+void read_pan_keyframes(MapReader& r, sim::PanMotion& c) {
+  c.smooth = r.choice("interpolation", "linear", {"linear", "smooth"}) == "smooth";
+  if (!r.has("keys")) {
+    r.error("keys", "a keyframes motion needs its keys", "add 'keys: [[t_s, x_m, y_m, tilt_x_deg, tilt_y_deg], ...]'");
+  }
+  for (const std::vector<double>& row : r.number_rows("keys", 5))
+    c.keyframes.push_back({row[0], row[1], row[2], kDeg * row[3], kDeg * row[4]});
+}
+
+/// The keys a motion component may have depend on its kind (docs/scene.md, pan.motion).
+void read_pan_motion(MapReader& pan, std::vector<sim::PanMotion>& motion) {
+  for (MapReader r : pan.maps("motion")) {
+    sim::PanMotion c;
+    const std::string kind = r.choice("kind", "sine", {"sine", "circle", "keyframes"});
+    if (kind == "sine") {
+      c.kind = sim::PanMotionKind::kSine;
+      read_sine(r, c);
+    } else if (kind == "circle") {
+      c.kind = sim::PanMotionKind::kCircle;
+      c.amplitude = r.required_number("radius_m", Range::positive());
+      c.clockwise = r.choice("sense", "ccw", {"ccw", "cw"}) == "cw";
+      read_timing(r, c);
+    } else {
+      c.kind = sim::PanMotionKind::kKeyframes;
+      read_pan_keyframes(r, c);
+    }
+    r.finish();
+    motion.push_back(std::move(c));
+  }
+}
+
 void read_pan(MapReader r, sim::PanSpec& p) {
   p.radius_m = r.number("radius_m", p.radius_m, Range::positive());
   p.wall_height_m = r.number("wall_height_m", p.wall_height_m, Range::positive());
   read_surface(r.map("floor"), p.floor_restitution, p.floor_friction);
   read_surface(r.map("wall"), p.wall_restitution, p.wall_friction);
+  read_pan_motion(r, p.motion);
   r.finish();
 }
 

@@ -1,6 +1,8 @@
 // Step 3 of scene loading: checks that involve more than one key. Each problem is reported at
 // the place of the key the user should change.
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "bake/scene/scene.hpp"
@@ -10,6 +12,13 @@ namespace np::bake {
 namespace {
 
 constexpr double kMaxMasses = 50'000'000.0;  // far beyond any useful bake; keeps int32 offsets safe
+// The pan's motion bounds (docs/scene.md): a hand swings a 30 cm pan at a few tenths of a metre
+// per second and tilts it by tens of degrees; well past these the solver's contacts (found once
+// per step) could no longer hold the pile in the pan.
+constexpr double kMaxPanSpeed_m_s = 2.0;
+constexpr double kMaxPanTilt_rad = 45.0 * std::numbers::pi / 180.0;
+constexpr double kMaxPanTurn_rad_s = 10.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string num(double v) {
   std::ostringstream os;
@@ -147,6 +156,65 @@ class Checker {
 
   const Scene& s_;
   Diagnostics& d_;
+
+ public:
+  // The pan's motion: keyframes in order, windows that open before they close, and a pan never
+  // thrown faster, turned faster or tilted further than kMaxPan* (each component on its own,
+  // reported at its key, then all of them together, reported at pan.motion).
+  void pan_motion() {
+    const auto& motion = s_.model.pan.motion;
+    const std::size_t before = d_.size();
+    for (std::size_t i = 0; i < motion.size(); ++i) motion_component(motion[i], "pan.motion[" + std::to_string(i) + "]");
+    if (d_.size() != before || motion.size() < 2) return;
+    pan_bounds(s_.model.pan, "pan.motion", "the motions together");
+  }
+
+ private:
+  void motion_component(const sim::PanMotion& c, const std::string& key) {
+    if (c.kind == sim::PanMotionKind::kKeyframes) {
+      for (std::size_t k = 0; k < c.keyframes.size(); ++k) {
+        const std::string kk = key + ".keys[" + std::to_string(k) + "]";
+        const double t = c.keyframes[k].t_s;
+        if (k == 0 && t < 0.0) report(kk, "the first key is at t = " + num(t) + " s", "start at t_s >= 0");
+        if (k > 0 && !(t > c.keyframes[k - 1].t_s))
+          report(kk, "key time " + num(t) + " s is not after the previous one (" + num(c.keyframes[k - 1].t_s) + " s)",
+                 "sort keys by time, each later than the one before");
+      }
+    } else if (!(c.stop_s > c.start_s)) {
+      report(key + ".stop_s", "stop_s " + num(c.stop_s) + " s is not after start_s " + num(c.start_s) + " s",
+             "use stop_s > start_s, or leave it out to move until the end");
+    }
+    sim::PanSpec alone = s_.model.pan;
+    alone.motion = {c};
+    pan_bounds(alone, key, "this motion");
+  }
+
+  // Samples the pose every millisecond over the bake and reports the first bound it exceeds.
+  void pan_bounds(const sim::PanSpec& pan, const std::string& key, const std::string& what) {
+    constexpr double kStep = 1e-3;
+    const double end = s_.model.duration_s;
+    sim::PanPose prev = sim::pan_pose(pan, 0.0);
+    for (double t = kStep; t <= end + 0.5 * kStep; t += kStep) {
+      const sim::PanPose now = sim::pan_pose(pan, t);
+      const double speed = (now.d - prev.d).norm() / kStep;
+      const double tilt = std::acos(std::clamp(now.R(2, 2), -1.0, 1.0));
+      const double turn = std::acos(std::clamp(0.5 * ((prev.R.transpose() * now.R).trace() - 1.0), -1.0, 1.0)) / kStep;
+      const std::string when = " at t = " + num(t) + " s";
+      if (speed > kMaxPanSpeed_m_s) {
+        return report(key, what + " moves the pan at " + num(speed) + " m/s" + when + ", faster than " +
+                               num(kMaxPanSpeed_m_s) + " m/s", "lower the amplitude or the frequency, or slow the keys");
+      }
+      if (tilt > kMaxPanTilt_rad) {
+        return report(key, what + " tilts the pan " + num(tilt / kDeg) + " deg" + when + ", more than " +
+                               num(kMaxPanTilt_rad / kDeg) + " deg", "use smaller tilts");
+      }
+      if (turn > kMaxPanTurn_rad_s) {
+        return report(key, what + " turns the pan at " + num(turn) + " rad/s" + when + ", faster than " +
+                               num(kMaxPanTurn_rad_s) + " rad/s", "lower the tilt amplitude or the frequency");
+      }
+      prev = now;
+    }
+  }
 };
 
 }  // namespace
@@ -157,6 +225,7 @@ void validate_scene(const Scene& scene, Diagnostics& diag) {
   c.timing();
   c.tools();
   c.tools_apart();
+  c.pan_motion();
 }
 
 }  // namespace np::bake

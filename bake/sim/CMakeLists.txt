@@ -18,6 +18,7 @@ add_library(np_sim
   contact_impulse.cpp
   contact_thesis.cpp
   pan.cpp
+  pan_motion.cpp
   stats.cpp
   step.cpp
 )

@@ -90,9 +90,7 @@ inline std::uint8_t pins(const Model& m, const State& st, const Scratch::Impl& w
 // Restitution below this approach speed is dropped: resting contacts must not jitter.
 inline double rest_threshold(const Model& m) { return 2.0 * m.gravity.norm() * m.h_s; }
 
-Eigen::Vector3d tool_point(const Model& m, const State& st, const ToolContact& c) {
-  return st.tool.col(c.tool) + Eigen::Vector3d(0.0, 0.0, c.t * m.spec.tools[uz(c.tool)].height_m);
-}
+
 
 // The most passes impulse_positions adds while a contact stays deep.
 constexpr int kExtraPasses = 4;
@@ -329,7 +327,7 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, ContactPasse
         if (!first && !c.active) continue;
         const Eigen::Index i = m.seg_mass[uz(c.seg)];
         const double reach = m.spec.tools[uz(c.tool)].radius_m + 0.5 * D;
-        const double C = c.n.dot(lerp(st.x, i, c.s) - tool_point(m, st, c)) - reach;
+        const double C = c.n.dot(lerp(st.x, i, c.s) - tool_point_at(m, w, c.tool, c.t)) - reach;
         if (first) c.active = C < 0.0;
         if (C >= 0.0) continue;
         apply(st.x, i, c.s, wi, c.n, -C / weight(wi, c.s));
@@ -477,7 +475,7 @@ void impulse_velocities(const Model& m, State& st, Scratch::Impl& w) {
     for (const ToolContact& c : wb.tool_contacts)
       if (c.active) {
         // The tool is the other body, of infinite mass, moving at its path velocity.
-        const Eigen::Vector3d vt = (st.tool.col(c.tool) - w.tool_prev.col(c.tool)) / m.h_s;
+        const Eigen::Vector3d vt = tool_velocity_at(m, w, c.tool, c.t);
         resolve(m.seg_mass[uz(c.seg)], c.s, 0, 0.0, tool_side, c.n, c.vn_pre, &vt);
       }
 }

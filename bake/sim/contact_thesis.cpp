@@ -48,7 +48,7 @@ void thesis_response(const Model& m, State& st, Scratch::Impl& w) {
       c.active = c.d1 < c.d0 && c.d1 <= reach;
       if (!c.active) continue;
       const Eigen::Index i = m.seg_mass[uz(c.seg)];
-      const Eigen::Vector3d vt = (st.tool.col(c.tool) - w.tool_prev.col(c.tool)) / m.h_s;
+      const Eigen::Vector3d vt = tool_velocity_at(m, w, c.tool, c.t);
       const Eigen::Vector3d va = 0.5 * (st.v.col(i) + st.v.col(i + 1));
       set_segment(m, st, w, i, vt - e * (va - vt));
       ++active;

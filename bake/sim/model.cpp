@@ -119,6 +119,9 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   x_pred.resize(3, P);
   force.resize(3, P);
   tool_prev.resize(3, model.tools);
+  tool_foot.resize(3, model.tools);
+  tool_axis_prev.resize(3, model.tools);
+  tool_axis.resize(3, model.tools);
   tool_sweep.resize(uz(model.tools));
   tool_segments.reserve(G);
   near_tool.assign(G, 0);

@@ -129,6 +129,20 @@ struct ToolApproach {
 /// noodles caught between two tools closing to a narrow gap can only be crushed.
 ToolApproach closest_tool_approach(const Model& model, std::int64_t frames);
 
+/// The pan's rigid pose at a time: a point p of the pan's frame is at R p + d in the world.
+struct PanPose {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d d = Eigen::Vector3d::Zero();
+  Eigen::Vector3d to_world(const Eigen::Vector3d& p) const { return R * p + d; }
+  Eigen::Vector3d to_pan(const Eigen::Vector3d& x) const { return R.transpose() * (x - d); }
+};
+/// The pose of `spec.motion` at `t_s` (identity without motion). Pure.
+PanPose pan_pose(const PanSpec& spec, double t_s);
+/// The pan's pose in `model` at `t_s`.
+PanPose pan_pose(const Model& model, double t_s);
+/// True when the model's pan has a motion.
+bool pan_moves(const Model& model);
+
 /// Centre of gravity of all masses, m.
 Eigen::Vector3d centroid(const State& state);
 

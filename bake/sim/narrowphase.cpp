@@ -181,14 +181,15 @@ void tool_candidates(const Model& m, const State& st, Scratch::Impl& w) {
       const double margin = 2.0 * speed * dt + base;
       const double xlo = std::min(st.x(0, i), st.x(0, i + 1)), xhi = std::max(st.x(0, i), st.x(0, i + 1));
       const double ylo = std::min(st.x(1, i), st.x(1, i + 1)), yhi = std::max(st.x(1, i), st.x(1, i + 1));
-      const double zlo = std::min(st.x(2, i), st.x(2, i + 1));
+      const double zlo = std::min(st.x(2, i), st.x(2, i + 1)), zhi = std::max(st.x(2, i), st.x(2, i + 1));
       bool candidate = w.full_tool_scan;  // tests: every segment
       for (int k = 0; k < m.tools; ++k) {
         const ToolSpec& ts = m.spec.tools[uz(k)];
         const double grow = ts.radius_m + 0.5 * D + margin;
         const auto& sw = w.tool_sweep[uz(k)];
         auto within = [&](double r) {
-          return xlo <= sw[2] + r && xhi >= sw[0] - r && ylo <= sw[3] + r && yhi >= sw[1] - r && zlo <= ts.height_m + r;
+          return xlo <= sw[3] + r && xhi >= sw[0] - r && ylo <= sw[4] + r && yhi >= sw[1] - r && zlo <= sw[5] + r &&
+                 zhi >= sw[2] - r;
         };
         if (within(grow + near)) {
           w.near_tool[uz(g)] = 1;
@@ -202,7 +203,8 @@ void tool_candidates(const Model& m, const State& st, Scratch::Impl& w) {
 }
 
 void tool_narrow_phase(const Model& m, const State& st, Scratch::Impl& w) {
-  // Tools: vertical axis segments (foot at z = 0) against the step's candidate segments.
+  // Tools: axis segments from the foot along the axis (vertical for a pan at rest) against the
+  // step's candidate segments.
   const double D = m.contact_distance_m;
   const bool thesis = m.spec.contact.model == ContactModel::kThesis;
   for (auto& wb : w.workers) wb.tool_contacts.clear();
@@ -216,18 +218,19 @@ void tool_narrow_phase(const Model& m, const State& st, Scratch::Impl& w) {
         const ToolSpec& ts = m.spec.tools[uz(k)];
         const double reach = ts.radius_m + 0.5 * D;
         const Eigen::Vector3d t0 = w.tool_prev.col(k);
-        const Eigen::Vector3d t1 = st.tool.col(k);
-        const double slack = travel(w, st, i) + (t1 - t0).norm() + 0.1 * D;
-        // Cheap reject in xy and z before the closest points.
+        const Eigen::Vector3d t1 = w.tool_foot.col(k);
+        const Eigen::Vector3d top0 = t0 + ts.height_m * w.tool_axis_prev.col(k);
+        const Eigen::Vector3d top1 = t1 + ts.height_m * w.tool_axis.col(k);
+        const double slack = travel(w, st, i) + std::max((t1 - t0).norm(), (top1 - top0).norm()) + 0.1 * D;
+        // Cheap reject in z and in xy (from the axis's xy extent) before the closest points.
         const double zlo = std::min(w.x_prev(2, i), w.x_prev(2, i + 1));
-        if (zlo > ts.height_m + reach + slack) continue;
+        if (zlo > std::max(t0.z(), top0.z()) + reach + slack) continue;
         const Eigen::Vector2d mid = 0.5 * (w.x_prev.col(i) + w.x_prev.col(i + 1)).head<2>();
         const double half = 0.5 * (w.x_prev.col(i + 1) - w.x_prev.col(i)).head<2>().norm();
-        if ((mid - t0.head<2>()).norm() > half + reach + slack) continue;
-        const Eigen::Vector3d top0 = t0 + Eigen::Vector3d(0, 0, ts.height_m);
+        const double lean = (top0 - t0).head<2>().norm();
+        if ((mid - t0.head<2>()).norm() > half + lean + reach + slack) continue;
         const SegmentClosest c0 = closest_points(w.x_prev.col(i), w.x_prev.col(i + 1), t0, top0);
         if (c0.distance >= reach + slack) continue;
-        const Eigen::Vector3d top1 = t1 + Eigen::Vector3d(0, 0, ts.height_m);
         const SegmentClosest c1 = closest_points(st.x.col(i), st.x.col(i + 1), t1, top1);
         if (thesis && c1.distance > reach) continue;
         ToolContact c;
@@ -238,7 +241,7 @@ void tool_narrow_phase(const Model& m, const State& st, Scratch::Impl& w) {
         c.n = safe_normal(c0.delta, c0.distance, c1.delta);
         c.d0 = c0.distance;
         c.d1 = c1.distance;
-        const Eigen::Vector3d vt = (t1 - t0) / m.h_s;
+        const Eigen::Vector3d vt = ((t1 + c.t * (top1 - t1)) - (t0 + c.t * (top0 - t0))) / m.h_s;
         c.vn_pre = c.n.dot(lerp(st.v, i, c.s) - vt);
         list.push_back(c);
       }

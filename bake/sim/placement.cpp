@@ -229,6 +229,11 @@ State initial_state(const Model& m) {
     }
   }
   initial_tools(m, st);
+  // Placed in the pan's frame; a pan that starts displaced or tilted carries the noodles with it.
+  if (pan_moves(m)) {
+    const PanPose pose = pan_pose(m, 0.0);
+    for (Eigen::Index i = 0; i < st.x.cols(); ++i) st.x.col(i) = pose.to_world(st.x.col(i));
+  }
   return st;
 }
 

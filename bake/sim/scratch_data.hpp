@@ -202,9 +202,14 @@ struct Scratch::Impl {
   Eigen::Matrix3Xd x_prev;   ///< [3 x P] m, positions at the substep's start
   Eigen::Matrix3Xd x_pred;   ///< [3 x P] m, after integration, before contact and pan
   Eigen::Matrix3Xd force;    ///< [3 x P] N, force integrators
-  Eigen::Matrix3Xd tool_prev;///< [3 x T] m, tool feet at the substep's start
-  std::vector<std::array<double, 4>> tool_sweep;  ///< [T] m, xy box (lo x, lo y, hi x, hi y) of
-                                                  ///< each tool's feet over the coming step
+  PanPose pan_prev;          ///< the pan's pose at the substep's start
+  PanPose pan_now;           ///< the pan's pose at the substep's end
+  Eigen::Matrix3Xd tool_prev;///< [3 x T] m, world tool feet at the substep's start
+  Eigen::Matrix3Xd tool_foot;///< [3 x T] m, world tool feet at the substep's end
+  Eigen::Matrix3Xd tool_axis_prev;  ///< [3 x T] unit tool axes (foot to top) at the substep's start
+  Eigen::Matrix3Xd tool_axis;       ///< [3 x T] unit tool axes at the substep's end
+  std::vector<std::array<double, 6>> tool_sweep;  ///< [T] m, world box (lo xyz, hi xyz) of each
+                                                  ///< tool's axis over the coming step
   std::vector<std::int32_t> tool_segments;        ///< segments that can reach a tool this step
   std::vector<std::uint8_t> near_tool;            ///< [G] 1: a tool can shove the segment this step
   bool full_tool_scan = false;                    ///< tests: every segment is a tool candidate

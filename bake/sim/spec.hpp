@@ -23,7 +23,37 @@ enum class Broadphase { kGrid, kBrute };
 /// How a tool moves in the xy plane (SPEC A5).
 enum class PathKind { kRandomWalk, kCircle, kFigure8, kKeyframes };
 
-/// The pan: a flat floor at z = 0 bounded by a vertical cylindrical wall (SPEC A5).
+/// What a pan motion component drives: translation along world x or y (m), or a tilt about the
+/// pan's x or y axis (rad). The pose is the sum of all components (see PanSpec::motion).
+enum class PanChannel { kX, kY, kTiltX, kTiltY };
+enum class PanMotionKind { kSine, kCircle, kKeyframes };
+
+/// A keyframe of the pan's pose: at t_s the pan is displaced by (x_m, y_m) and tilted.
+struct PanKeyframe {
+  double t_s = 0.0;
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double tilt_x_rad = 0.0;
+  double tilt_y_rad = 0.0;
+};
+
+/// One scripted component of the pan's rigid motion (docs/scene.md, pan.motion).
+struct PanMotion {
+  PanMotionKind kind = PanMotionKind::kSine;
+  PanChannel channel = PanChannel::kX;  ///< sine: what it drives
+  double amplitude = 0.0;     ///< sine: peak value, m or rad; circle: radius, m
+  double frequency_hz = 1.0;  ///< sine, circle: cycles per second
+  double phase_rad = 0.0;     ///< sine, circle: phase at start_s
+  bool clockwise = false;     ///< circle: seen from above
+  double start_s = 0.0;       ///< sine, circle: the motion begins (before: no displacement)
+  double ramp_s = 0.0;        ///< sine, circle: the amplitude rises from 0 over this long (smoothstep)
+  double stop_s = 1e300;      ///< sine, circle: the amplitude has fallen back to 0 here (over ramp_s)
+  bool smooth = false;        ///< keyframes: Catmull-Rom cubic (true) or linear (false) in between
+  std::vector<PanKeyframe> keyframes;  ///< keyframes: sorted by t_s
+};
+
+/// The pan: a flat floor at z = 0 bounded by a vertical cylindrical wall (SPEC A5), in the pan's
+/// own frame; `motion` moves that frame rigidly in the world (no motion: the frames coincide).
 struct PanSpec {
   double radius_m = 0.1625;        ///< floor radius (thesis: 32.5 cm diameter)
   double wall_height_m = 0.064;    ///< side wall height (thesis: 6.4 cm)
@@ -31,6 +61,9 @@ struct PanSpec {
   double floor_friction = 0.4;     ///< Coulomb friction coefficient against the floor, >= 0
   double wall_restitution = 0.1;   ///< normal restitution against the wall, [0, 1]
   double wall_friction = 0.2;      ///< Coulomb friction coefficient against the wall, >= 0
+  /// The pan's rigid motion, summed over components: translation (x, y) in the world and the
+  /// rotation R = R_y(tilt_y) R_x(tilt_x) about the floor's centre. Tools follow the pan.
+  std::vector<PanMotion> motion;
 };
 
 /// Noodles: all equal (SPEC A1), `count` chains of `masses_per_noodle` point masses.

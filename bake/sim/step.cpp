@@ -112,6 +112,7 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
       const double t_end = (static_cast<double>(st.step) * m.substeps + k + 1) * m.h_s;
       integrate(m, st, w);             // forces (F_S, F_R, F_D, F_G) and [3.1]-[3.3] or XPBD
       clock.mark(kIntegrate);
+      advance_pan(m, w, t_end);        // the pan's pose (a moving pan carries its tools)
       advance_tools(m, st, w, t_end);  // chopsticks along their paths
       clock.mark(kTools);
       narrow_phase(m, st, w);          // closest points, contacts that can touch
@@ -145,6 +146,7 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
       const double t_end = (static_cast<double>(st.step) * m.substeps + k + 1) * m.h_s;
       integrate(m, st, w);
       clock.mark(kIntegrate);
+      advance_pan(m, w, t_end);
       advance_tools(m, st, w, t_end);
       tool_narrow_phase(m, st, w);     // tools move by script: their contacts every substep
       clock.mark(kTools);

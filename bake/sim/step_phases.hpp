@@ -39,6 +39,19 @@ void tool_sweeps(const Model& model, const State& state, Scratch::Impl& w);
 void advance_tools(const Model& model, State& state, Scratch::Impl& w, double t_end_s);
 /// advance_tools without the scratch (w.tool_prev is not set).
 void move_tools(const Model& model, State& state, double t_end_s);
+/// The world point a fraction `t` up tool k's axis at the substep's end.
+inline Eigen::Vector3d tool_point_at(const Model& m, const Scratch::Impl& w, int k, double t) {
+  return w.tool_foot.col(k) + (t * m.spec.tools[uz(k)].height_m) * w.tool_axis.col(k);
+}
+/// The velocity of that point over the substep (path and pan motion together), m/s.
+inline Eigen::Vector3d tool_velocity_at(const Model& m, const Scratch::Impl& w, int k, double t) {
+  const double up = t * m.spec.tools[uz(k)].height_m;
+  return ((w.tool_foot.col(k) + up * w.tool_axis.col(k)) - (w.tool_prev.col(k) + up * w.tool_axis_prev.col(k))) / m.h_s;
+}
+
+// ---- the pan (pan.cpp) ----
+/// Sets w.pan_prev and w.pan_now, the pan's poses at the substep that ends at `t_end_s`.
+void advance_pan(const Model& model, Scratch::Impl& w, double t_end_s);
 
 // ---- broad phase (broadphase_*.cpp) ----
 /// The box of the segment from p to q (three doubles each), grown by `grow` on every side.

@@ -1,7 +1,10 @@
-// Tools (SPEC A5): vertical chopsticks moving in the xy plane along scripted paths. The axis
-// foot is State::tool (z = 0); the random walk keeps its heading in State::tool_aux(0, t).
+// Tools (SPEC A5): chopsticks standing on the pan floor and moving over it along scripted paths.
+// The axis foot in the pan's frame is State::tool (z = 0); the random walk keeps its heading in
+// State::tool_aux(0, t). A moving pan carries its tools (a stir follows the pan): the contact code
+// sees the world feet and axes of Scratch (tool_foot, tool_axis), vertical for a pan at rest.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "bake/sim/rng.hpp"
@@ -64,8 +67,22 @@ void initial_tools(const Model& m, State& st) {
 }
 
 void advance_tools(const Model& m, State& st, Scratch::Impl& w, double t_end_s) {
-  w.tool_prev = st.tool;
+  if (m.tools == 0) return;
+  if (!pan_moves(m)) {
+    w.tool_prev = st.tool;
+    move_tools(m, st, t_end_s);
+    w.tool_foot = st.tool;
+    w.tool_axis_prev.colwise() = Eigen::Vector3d::UnitZ();
+    w.tool_axis.colwise() = Eigen::Vector3d::UnitZ();
+    return;
+  }
+  // The feet at the substep's start are where the pan's pose then put them, so the tool's
+  // velocity in the contacts is the path's plus the pan's.
+  for (int k = 0; k < m.tools; ++k) w.tool_prev.col(k) = w.pan_prev.to_world(st.tool.col(k));
   move_tools(m, st, t_end_s);
+  for (int k = 0; k < m.tools; ++k) w.tool_foot.col(k) = w.pan_now.to_world(st.tool.col(k));
+  w.tool_axis_prev.colwise() = w.pan_prev.R.col(2);
+  w.tool_axis.colwise() = w.pan_now.R.col(2);
 }
 
 void move_tools(const Model& m, State& st, double t_end_s) {
@@ -111,27 +128,44 @@ void move_tools(const Model& m, State& st, double t_end_s) {
   }
 }
 
-void tool_sweeps(const Model& m, const State& st, Scratch::Impl& w) {
-  // Where each tool's axis can be at the substep boundaries of the coming step, as an xy box: a
-  // random walk moves speed * h per substep (its clamps are projections, which never move a
-  // point farther), a scripted path is evaluated at the substep ends.
-  for (int k = 0; k < m.tools; ++k) {
-    const ToolSpec& t = m.spec.tools[uz(k)];
-    const Eigen::Vector2d p0 = st.tool.col(k).head<2>();
-    Eigen::Vector2d lo = p0, hi = p0;
-    if (t.path == PathKind::kRandomWalk) {
-      const double r = t.speed_m_s * m.dt_s;
-      lo.array() -= r;
-      hi.array() += r;
-    } else {
-      for (int j = 0; j < m.substeps; ++j) {
-        const double t_end = (static_cast<double>(st.step) * m.substeps + j + 1) * m.h_s;
-        const Eigen::Vector2d p = inside_pan(m, t, scripted_position(t, t_end));
-        lo = lo.cwiseMin(p);
-        hi = hi.cwiseMax(p);
+namespace {
+
+// Grows `box` (lo xyz, hi xyz) by the world points of a tool standing at pan-frame foot `p` (any
+// point of the square p +- r) with the pan at `pose`: foot and top of the square's corners.
+void grow_tool_box(std::array<double, 6>& box, const PanPose& pose, const Eigen::Vector2d& p, double r, double height) {
+  for (int corner = 0; corner < 4; ++corner) {
+    const Eigen::Vector2d q = p + r * Eigen::Vector2d(corner & 1 ? 1.0 : -1.0, corner & 2 ? 1.0 : -1.0);
+    for (const double z : {0.0, height}) {
+      const Eigen::Vector3d x = pose.to_world(Eigen::Vector3d(q.x(), q.y(), z));
+      for (int a = 0; a < 3; ++a) {
+        box[uz(a)] = std::min(box[uz(a)], x[a]);
+        box[uz(a) + 3] = std::max(box[uz(a) + 3], x[a]);
       }
     }
-    w.tool_sweep[uz(k)] = {lo.x(), lo.y(), hi.x(), hi.y()};
+  }
+}
+
+}  // namespace
+
+void tool_sweeps(const Model& m, const State& st, Scratch::Impl& w) {
+  // Where each tool's axis can be at the substep boundaries of the coming step, as a world box: a
+  // random walk moves speed * h per substep (its clamps are projections, which never move a
+  // point farther), a scripted path is evaluated at the substep ends; a moving pan carries both.
+  const double t0 = static_cast<double>(st.step) * m.substeps * m.h_s;
+  for (int k = 0; k < m.tools; ++k) {
+    const ToolSpec& t = m.spec.tools[uz(k)];
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    std::array<double, 6> box{kInf, kInf, kInf, -kInf, -kInf, -kInf};
+    const Eigen::Vector2d p0 = st.tool.col(k).head<2>();
+    const bool walk = t.path == PathKind::kRandomWalk;
+    const double r = walk ? t.speed_m_s * m.dt_s : 0.0;
+    grow_tool_box(box, pan_pose(m, t0), p0, r, t.height_m);
+    for (int j = 0; j < m.substeps; ++j) {
+      const double t_end = (static_cast<double>(st.step) * m.substeps + j + 1) * m.h_s;
+      const Eigen::Vector2d p = walk ? p0 : inside_pan(m, t, scripted_position(t, t_end));
+      grow_tool_box(box, pan_pose(m, t_end), p, r, t.height_m);
+    }
+    w.tool_sweep[uz(k)] = box;
   }
 }
 

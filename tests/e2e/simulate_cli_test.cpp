@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <numbers>
 #include <cstdlib>
 #include <thread>
 #include <filesystem>
@@ -369,4 +371,75 @@ TEST_CASE("bake simulate: JSON-lines progress on a pipe ends with a done event")
   bool progress = false;
   for (const std::string& l : out) progress = progress || nlohmann::json::parse(l)["event"] == "progress";
   REQUIRE(progress);
+}
+
+namespace {
+
+// tiny_scene on a pan swung left-right and rocked about y (docs/scene.md, pan.motion).
+std::string moving_pan_scene() {
+  std::string text = tiny_scene();
+  const std::string still = "pan: {radius_m: 0.08, wall_height_m: 0.04}\n";
+  text.replace(text.find(still), still.size(),
+               "pan:\n"
+               "  radius_m: 0.08\n"
+               "  wall_height_m: 0.04\n"
+               "  motion:\n"
+               "    - {kind: sine, axis: x, amplitude_m: 0.01, frequency_hz: 2.0, ramp_s: 0.2}\n"
+               "    - {kind: sine, axis: tilt_y, amplitude_deg: 8, frequency_hz: 1.5, start_s: 0.1}\n");
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("bake simulate: a moving pan's clip records its pose, resumes and threads bit-identically") {
+  np::test::TempDir dir("e2e-sim");
+  const auto scene = dir.write("s.yaml", moving_pan_scene());
+  REQUIRE(run_command({bake(), "simulate", scene.string(), "-o", (dir / "full.h5").string(), "-q"}).exit_code == 0);
+  REQUIRE(run_command({bake(), "simulate", scene.string(), "-o", (dir / "t2.h5").string(), "-q", "--threads", "2"})
+              .exit_code == 0);
+  require_same_datasets(dir / "full.h5", dir / "t2.h5");
+  const auto out = (dir / "c.h5").string();
+  auto r = run_command({bake(), "simulate", scene.string(), "-o", out, "-q"}, 60.0, {"NP_TEST_ABORT_AFTER_FRAMES=16"});
+  REQUIRE(r.exit_code == 137);
+  r = run_command({bake(), "simulate", scene.string(), "-o", out, "-q", "--resume"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  require_same_datasets(dir / "full.h5", out);
+
+  const np::clip::Clip clip = np::clip::read_clip(out);
+  REQUIRE(clip.pan_pose.size() == static_cast<std::size_t>(clip.frame_count()) * 7);
+  // Frame 14 (t = 0.5 s): the sine is at full amplitude, sin(2 pi 2 0.5) = 0, so x = 0; the
+  // rocking is at 8 deg sin(2 pi 1.5 0.4): a unit quaternion about y.
+  const double* pose = clip.pan_pose.data() + 14 * 7;
+  CHECK(std::abs(pose[0]) < 1e-12);
+  const double half = 0.5 * 8.0 * std::numbers::pi / 180.0 * std::sin(2.0 * std::numbers::pi * 1.5 * 0.4);
+  CHECK(pose[3] == Approx(std::cos(half)));
+  CHECK(pose[5] == Approx(std::sin(half)));
+  CHECK(pose[4] == 0.0);
+  // Every mass is in the pan as it lies in its frame.
+  std::vector<float> in_pan(static_cast<std::size_t>(clip.mass_count()) * 3);
+  double widest = 0.0, lowest = 1.0;
+  for (int f = 0; f < clip.frame_count(); ++f) {
+    clip.pan_frame_positions(f, in_pan.data());
+    for (std::size_t i = 0; i < in_pan.size(); i += 3) {
+      widest = std::max(widest, std::hypot(double(in_pan[i]), double(in_pan[i + 1])));
+      lowest = std::min(lowest, double(in_pan[i + 2]));
+    }
+  }
+  CHECK(widest <= 0.08 - 0.001 + 1e-6);
+  CHECK(lowest >= 0.001 - 1e-6);
+}
+
+TEST_CASE("bake validate: a pan motion faster than the documented bound names its key") {
+  np::test::TempDir dir("e2e-sim");
+  std::string text = moving_pan_scene();
+  text.replace(text.find("amplitude_m: 0.01, frequency_hz: 2.0"), 36, "amplitude_m: 0.10, frequency_hz: 4.0");
+  const auto scene = dir.write("s.yaml", text);
+  const auto r = run_command({bake(), "validate", scene.string()});
+  INFO(r.err);
+  CHECK(r.exit_code == 2);
+  // 2 pi 4 Hz 0.1 m = 2.5 m/s > 2 m/s, at the component's line (line 6 of the file).
+  CHECK(r.err.find("s.yaml:6:") != std::string::npos);
+  CHECK(r.err.find("pan.motion[0]") != std::string::npos);
+  CHECK(r.err.find("faster than 2 m/s") != std::string::npos);
 }

@@ -1,5 +1,7 @@
 // clip.h5 round trip, streaming writer with checkpoints and resume, and rejection of bad files.
 #include <catch2/catch.hpp>
+
+#include <cmath>
 #include <hdf5.h>
 
 #include <cstring>
@@ -263,13 +265,56 @@ TEST_CASE("read_clip rejects a foreign HDF5 file and a wrong format version") {
   np::clip::write_clip(make_clip(2), future);
   const hid_t g = H5Fopen(future.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   const hid_t a = H5Aopen(g, "format_version", H5P_DEFAULT);
-  const std::int32_t two = 2;
-  H5Awrite(a, H5T_NATIVE_INT32, &two);
+  const std::int32_t three = np::clip::kFormatVersion + 1;
+  H5Awrite(a, H5T_NATIVE_INT32, &three);
   H5Aclose(a);
   H5Fclose(g);
   e = expect_user_error([&] { np::clip::read_clip(future); });
   REQUIRE(e.code() == np::ExitCode::kBadInput);
-  REQUIRE(std::string(e.what()).find("format_version 2") != std::string::npos);
+  REQUIRE(std::string(e.what()).find("format_version 3") != std::string::npos);
+}
+
+namespace {
+
+// Rewrites a clip file's format_version and optionally drops /frames/pan_pose.
+void downgrade(const std::string& path, std::int32_t version, bool drop_pose) {
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  const hid_t a = H5Aopen(f, "format_version", H5P_DEFAULT);
+  H5Awrite(a, H5T_NATIVE_INT32, &version);
+  H5Aclose(a);
+  if (drop_pose) REQUIRE(H5Ldelete(f, "/frames/pan_pose", H5P_DEFAULT) >= 0);
+  H5Fclose(f);
+}
+
+}  // namespace
+
+TEST_CASE("read_clip reads a version-1 clip (no pan pose) and needs the pose in version 2") {
+  np::test::TempDir dir("clip");
+  np::clip::Clip clip = make_clip(3);
+  clip.pan_pose.assign(static_cast<std::size_t>(clip.frame_count()) * 7, 0.0);
+  for (int f = 0; f < clip.frame_count(); ++f) {
+    clip.pan_pose[static_cast<std::size_t>(f) * 7 + 0] = 0.01 * f;  // translated along x
+    clip.pan_pose[static_cast<std::size_t>(f) * 7 + 3] = 1.0;
+  }
+  const std::string v2 = (dir / "v2.h5").string();
+  np::clip::write_clip(clip, v2);
+  const np::clip::Clip back = np::clip::read_clip(v2);
+  REQUIRE(back.pan_pose == clip.pan_pose);
+  std::vector<float> in_pan(static_cast<std::size_t>(back.mass_count()) * 3);
+  back.pan_frame_positions(2, in_pan.data());
+  CHECK(in_pan[0] == Approx(back.frame_positions(2)[0] - 0.02).margin(1e-6));
+
+  const std::string v1 = (dir / "v1.h5").string();
+  np::clip::write_clip(clip, v1);
+  downgrade(v1, 1, true);
+  CHECK(np::clip::read_clip(v1).pan_pose.empty());
+
+  const std::string broken = (dir / "broken.h5").string();
+  np::clip::write_clip(clip, broken);
+  downgrade(broken, 2, true);
+  const np::UserError e = expect_user_error([&] { np::clip::read_clip(broken); });
+  CHECK(std::string(e.what()).find("/frames/pan_pose") != std::string::npos);
 }
 
 TEST_CASE("read_clip rejects datasets whose shapes disagree and names the dataset") {
@@ -305,4 +350,38 @@ TEST_CASE("the XDMF sidecar names one plain dataset per frame and explicit conne
   REQUIRE(x.find("c.h5:/topology/connectivity") != std::string::npos);
   REQUIRE(x.find("HyperSlab") == std::string::npos);
   REQUIRE(x.find("<Time Value=\"0.035714285714285712\"/>") != std::string::npos);
+}
+
+TEST_CASE("Clip::to_pan_frame undoes the pan's pose on positions, tools and centroids") {
+  const np::clip::Clip still = make_clip(3);
+  np::clip::Clip moved = still;
+  const std::size_t frames = static_cast<std::size_t>(still.frame_count());
+  moved.pan_pose.assign(frames * 7, 0.0);
+  for (std::size_t f = 0; f < frames; ++f) {
+    // Translated by (0.02 f, -0.01) and tilted by 0.1 f rad about x.
+    const double half = 0.05 * static_cast<double>(f);
+    double* q = moved.pan_pose.data() + f * 7;
+    q[0] = 0.02 * static_cast<double>(f), q[1] = -0.01, q[3] = std::cos(half), q[4] = std::sin(half);
+    const double c = std::cos(2 * half), s = std::sin(2 * half);
+    auto world = [&](float* p) {
+      const double y = c * p[1] - s * p[2], z = s * p[1] + c * p[2];
+      p[0] = static_cast<float>(p[0] + q[0]), p[1] = static_cast<float>(y + q[1]), p[2] = static_cast<float>(z);
+    };
+    const std::size_t per = moved.positions.size() / frames;
+    for (std::size_t k = 0; k < per; k += 3) world(moved.positions.data() + f * per + k);
+    const std::size_t per_tool = moved.tools.size() / frames;
+    for (std::size_t k = 0; k < per_tool; k += 3) world(moved.tools.data() + f * per_tool + k);
+    world(moved.centroid.data() + f * 3);
+  }
+  moved.to_pan_frame();
+  CHECK(moved.pan_pose.empty());
+  auto near = [](const std::vector<float>& a, const std::vector<float>& b) {
+    REQUIRE(a.size() == b.size());
+    double worst = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(double(a[k]) - double(b[k])));
+    return worst;
+  };
+  CHECK(near(moved.positions, still.positions) < 1e-6);
+  CHECK(near(moved.tools, still.tools) < 1e-6);
+  CHECK(near(moved.centroid, still.centroid) < 1e-6);
 }

@@ -5,6 +5,7 @@ np_add_test(np_sim_tests
     segment_distance_test.cpp
     contact_test.cpp
     pan_test.cpp
+    moving_pan_test.cpp
     broadphase_test.cpp
     pair_cache_test.cpp
     step_test.cpp
