@@ -88,13 +88,18 @@ void moving_pan_contact(const Model& m, State& st, Scratch::Impl& w) {
 }  // namespace
 
 void advance_pan(const Model& m, Scratch::Impl& w, double t_end_s) {
+  w.pan_still = true;
   if (!pan_moves(m)) return;
   w.pan_prev = pan_pose(m, t_end_s - m.h_s);
   w.pan_now = pan_pose(m, t_end_s);
+  // Before a motion starts the still pan's code runs, so clips that differ only in when their
+  // pan starts moving agree bit for bit until then (a clip set's clips branch from one state).
+  const PanPose rest;
+  w.pan_still = w.pan_prev.R == rest.R && w.pan_prev.d == rest.d && w.pan_now.R == rest.R && w.pan_now.d == rest.d;
 }
 
 void pan_contact(const Model& m, State& st, Scratch::Impl& w) {
-  if (pan_moves(m)) {
+  if (!w.pan_still) {
     moving_pan_contact(m, st, w);
     return;
   }

@@ -204,6 +204,7 @@ struct Scratch::Impl {
   Eigen::Matrix3Xd force;    ///< [3 x P] N, force integrators
   PanPose pan_prev;          ///< the pan's pose at the substep's start
   PanPose pan_now;           ///< the pan's pose at the substep's end
+  bool pan_still = true;     ///< the pan rests at the origin over this substep (no motion yet)
   Eigen::Matrix3Xd tool_prev;///< [3 x T] m, world tool feet at the substep's start
   Eigen::Matrix3Xd tool_foot;///< [3 x T] m, world tool feet at the substep's end
   Eigen::Matrix3Xd tool_axis_prev;  ///< [3 x T] unit tool axes (foot to top) at the substep's start

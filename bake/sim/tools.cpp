@@ -68,7 +68,7 @@ void initial_tools(const Model& m, State& st) {
 
 void advance_tools(const Model& m, State& st, Scratch::Impl& w, double t_end_s) {
   if (m.tools == 0) return;
-  if (!pan_moves(m)) {
+  if (w.pan_still) {
     w.tool_prev = st.tool;
     move_tools(m, st, t_end_s);
     w.tool_foot = st.tool;

@@ -202,3 +202,23 @@ TEST_CASE("the pan's pose: sine, circle and keyframes sum as documented", "[pan]
   CHECK(pan_pose(only_sine, 0.9).d.y() == 0.0);  // the sine has not started
   CHECK((pan_pose(PanSpec{}, 3.0).R - Eigen::Matrix3d::Identity()).norm() == 0.0);
 }
+
+TEST_CASE("until its motion starts a moving pan's bake is the still pan's, bit for bit", "[pan][motion]") {
+  ModelSpec still = test::stirred_scene(20, 8);
+  ModelSpec moving = still;
+  PanMotion swing;
+  swing.amplitude = 0.02;
+  swing.frequency_hz = 1.5;
+  swing.start_s = 0.25;
+  moving.pan.motion = {swing};
+  auto ms = compile_model(still);
+  auto mm = compile_model(moving);
+  State a = initial_state(*ms), b = initial_state(*mm);
+  Scratch sa(*ms, 1), sb(*mm, 1);
+  run_for(*ms, a, sa, 0.25);
+  run_for(*mm, b, sb, 0.25);
+  CHECK(state_hash(a) == state_hash(b));
+  run_for(*ms, a, sa, 0.1);
+  run_for(*mm, b, sb, 0.1);
+  CHECK(state_hash(a) != state_hash(b));  // and then it moves
+}
