@@ -40,6 +40,17 @@ struct SdlGuard {
   }
 };
 
+// Every clip's atlas goes to the GPU once, at start-up (a GL limit is exit 2 naming the atlas).
+std::vector<std::unique_ptr<view::AtlasTexture>> upload_clips(const Session& s, bool quiet) {
+  std::vector<std::unique_ptr<view::AtlasTexture>> out;
+  for (const atlas::LoadedAtlas& a : s.clips.atlases) out.push_back(std::make_unique<view::AtlasTexture>(a));
+  if (!quiet && s.clips.is_set) {
+    std::cerr << "player: set '" << s.clips.name << "': " << s.clips.atlases.size() << " clips, "
+              << s.model.cross_transitions.size() << " transitions within switching.max_cost\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 int run_player(const PlayerOptions& options) {
@@ -75,17 +86,9 @@ int run_player(const PlayerOptions& options) {
   const int height = gl->height_px();
   if (!options.quiet) std::cerr << "player: " << gl->describe() << ", " << width << "x" << height << '\n';
 
-  // Every clip's atlas goes to the GPU once, at start-up.
-  std::vector<std::unique_ptr<view::AtlasTexture>> atlas_tex;
+  const std::vector<std::unique_ptr<view::AtlasTexture>> atlas_tex = upload_clips(s, options.quiet);
   std::vector<const view::AtlasTexture*> atlas_ptrs;
-  for (const atlas::LoadedAtlas& a : s.clips.atlases) {
-    atlas_tex.push_back(std::make_unique<view::AtlasTexture>(a));
-    atlas_ptrs.push_back(atlas_tex.back().get());
-  }
-  if (!options.quiet && s.clips.is_set) {
-    std::cerr << "player: set '" << s.clips.name << "': " << s.clips.atlases.size() << " clips, "
-              << s.model.cross_transitions.size() << " transitions within switching.max_cost\n";
-  }
+  for (const auto& t : atlas_tex) atlas_ptrs.push_back(t.get());
   view::Renderer renderer(s.model, atlas_ptrs, s.render);
   ClipLog clip_log(s.clips.clip_names);
 

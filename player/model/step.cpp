@@ -59,6 +59,16 @@ void restore_volume(const Model& model, State& state) {
   for (double& f : state.height_m) f *= k;
 }
 
+// Which clip shows and fades: also filled when a frame is skipped, so the view keeps drawing the
+// playing clip rather than clip 0.
+void clip_stats(const Model& model, const State& state, Stats& stats) {
+  stats.clip = state.clips.clip;
+  stats.switch_event = state.clips.last;
+  stats.fade_clip = state.clips.fade_clip;
+  stats.fade_frame = state.clips.fade_cursor;
+  stats.fade_weight = state.clips.fade_clip >= 0 ? state.clips.fade_left_s / model.config.switching.fade_s : 0.0;
+}
+
 }  // namespace
 
 void step(const Model& model, State& state, Scratch& scratch, Stats& stats, const PanMotion& motion,
@@ -69,6 +79,8 @@ void step(const Model& model, State& state, Scratch& scratch, Stats& stats, cons
     stats.volume_m3 = volume(model, state);
     stats.spilled_m3 = state.spilled_volume_m3;
     stats.gc_m = state.gc_m;
+    stats.motion = state.recognizer.motion;
+    clip_stats(model, state, stats);
     return;
   }
   const double dt = motion.dt_s;
@@ -144,12 +156,8 @@ void step(const Model& model, State& state, Scratch& scratch, Stats& stats, cons
   stats.clock_frame = state.clock.cursor;
   stats.animation_offset_m = animation_offset_m(model, state);
   stats.motion = seen;
-  stats.clip = state.clips.clip;
   stats.switched = state.clips.switches != switches_before;
-  stats.switch_event = state.clips.last;
-  stats.fade_clip = state.clips.fade_clip;
-  stats.fade_frame = state.clips.fade_cursor;
-  stats.fade_weight = state.clips.fade_clip >= 0 ? state.clips.fade_left_s / model.config.switching.fade_s : 0.0;
+  clip_stats(model, state, stats);
   stats.free_particles = static_cast<int>(state.free_particles.size());
   stats.existence_visible = state.existence_visible;
   stats.total_s = std::chrono::duration<double>(Clock::now() - start).count();
