@@ -22,8 +22,10 @@ namespace {
 constexpr const char* kRebakeFix = "rebake the set with 'bake set'";
 
 // One table per enum keeps the names and the values from drifting apart.
-constexpr std::array<std::pair<MotionKind, std::string_view>, 4> kKinds = {
-    {{MotionKind::kRest, "rest"}, {MotionKind::kSwing, "swing"}, {MotionKind::kCircle, "circle"}, {MotionKind::kJerk, "jerk"}}};
+constexpr std::array<std::pair<MotionKind, std::string_view>, 4> kKinds = {{{MotionKind::kRest, "rest"},
+                                                                            {MotionKind::kSwing, "swing"},
+                                                                            {MotionKind::kCircle, "circle"},
+                                                                            {MotionKind::kJerk, "jerk"}}};
 constexpr std::array<std::pair<MotionAxis, std::string_view>, 3> kAxes = {
     {{MotionAxis::kNone, "none"}, {MotionAxis::kX, "x"}, {MotionAxis::kY, "y"}}};
 constexpr std::array<std::pair<MotionSense, std::string_view>, 3> kSenses = {
@@ -91,12 +93,15 @@ SetClip read_clip(const json& j, const std::string& path, const std::string& fil
 void read_transitions(const json* arr, const std::string& file, SetManifest& m, Diagnostics& diag) {
   if (arr == nullptr) return;
   if (!arr->is_array()) {
-    diag.add(Diagnostic{file, 0, 0, "transitions", "expected an array of [from_clip, from_frame, to_clip, to_frame, cost]", kRebakeFix});
+    diag.add(Diagnostic{file, 0, 0, "transitions",
+                        "expected an array of [from_clip, from_frame, to_clip, to_frame, cost]", kRebakeFix});
     return;
   }
   if (arr->size() > static_cast<std::size_t>(kMaxSetTransitions)) {
-    diag.add(Diagnostic{file, 0, 0, "transitions", std::to_string(arr->size()) + " transitions exceed the limit of " +
-                                                       std::to_string(kMaxSetTransitions), kRebakeFix});
+    diag.add(Diagnostic{
+        file, 0, 0, "transitions",
+        std::to_string(arr->size()) + " transitions exceed the limit of " + std::to_string(kMaxSetTransitions),
+        kRebakeFix});
     return;
   }
   m.transitions.reserve(arr->size());
@@ -109,7 +114,8 @@ void read_transitions(const json* arr, const std::string& file, SetManifest& m, 
     }
     if (!ints) {
       diag.add(Diagnostic{file, 0, 0, "transitions[" + std::to_string(i) + "]",
-                          "expected [from_clip, from_frame, to_clip, to_frame, cost] with non-negative integer indices", kRebakeFix});
+                          "expected [from_clip, from_frame, to_clip, to_frame, cost] with non-negative integer indices",
+                          kRebakeFix});
       return;
     }
     m.transitions.push_back({e[0].get<int>(), e[1].get<int>(), e[2].get<int>(), e[3].get<int>(), e[4].get<double>()});
@@ -121,11 +127,14 @@ bool finite_at_least(double x, double lo) { return std::isfinite(x) && x >= lo; 
 // The descriptor's fields that do not apply to its kind must be neutral, so that a player can
 // match on every field without first asking which ones count.
 void check_motion(const MotionDescriptor& d, const std::string& key, const std::string& file, Diagnostics& diag) {
-  auto bad = [&](const std::string& k, const std::string& msg) { diag.add(Diagnostic{file, 0, 0, key + "." + k, msg, kRebakeFix}); };
+  auto bad = [&](const std::string& k, const std::string& msg) {
+    diag.add(Diagnostic{file, 0, 0, key + "." + k, msg, kRebakeFix});
+  };
   const bool axial = d.kind == MotionKind::kSwing || d.kind == MotionKind::kJerk;
   const bool periodic = d.kind == MotionKind::kSwing || d.kind == MotionKind::kCircle;
   const std::string kind(to_string(d.kind));
-  if (axial != (d.axis != MotionAxis::kNone)) bad("axis", axial ? "a " + kind + " needs axis x or y" : "must be 'none' for a " + kind);
+  if (axial != (d.axis != MotionAxis::kNone))
+    bad("axis", axial ? "a " + kind + " needs axis x or y" : "must be 'none' for a " + kind);
   if ((d.kind == MotionKind::kCircle) != (d.sense != MotionSense::kNone)) {
     bad("sense", d.kind == MotionKind::kCircle ? "a circle needs sense ccw or cw" : "must be 'none' for a " + kind);
   }
@@ -142,8 +151,10 @@ void check_clip(const SetClip& c, const std::string& key, const std::string& fil
   auto bad = [&](const std::string& k, const std::string& msg, const std::string& fix = kRebakeFix) {
     diag.add(Diagnostic{file, 0, 0, key + "." + k, msg, fix});
   };
-  if (!is_valid_set_name(c.name)) bad("name", "'" + c.name + "' is not a clip name", "use 1 to 64 characters of a-z, 0-9, '_' and '-'");
-  if (!is_safe_relative_path(c.atlas)) bad("atlas", "'" + c.atlas + "' is not a relative path inside the set directory");
+  if (!is_valid_set_name(c.name))
+    bad("name", "'" + c.name + "' is not a clip name", "use 1 to 64 characters of a-z, 0-9, '_' and '-'");
+  if (!is_safe_relative_path(c.atlas))
+    bad("atlas", "'" + c.atlas + "' is not a relative path inside the set directory");
   if (!c.clip.empty() && !is_safe_relative_path(c.clip)) {
     bad("clip", "'" + c.clip + "' is not a relative path inside the set directory");
   }
@@ -233,10 +244,15 @@ json to_json(const SetManifest& m) {
   json clips = json::array();
   for (const SetClip& c : m.clips) {
     const MotionDescriptor& d = c.motion;
-    clips.push_back(json{{"name", c.name}, {"atlas", c.atlas}, {"clip", c.clip}, {"frame_count", c.frame_count},
+    clips.push_back(json{{"name", c.name},
+                         {"atlas", c.atlas},
+                         {"clip", c.clip},
+                         {"frame_count", c.frame_count},
                          {"fps", c.fps},
-                         {"motion", json{{"kind", to_string(d.kind)}, {"axis", to_string(d.axis)},
-                                         {"sense", to_string(d.sense)}, {"frequency_hz", d.frequency_hz},
+                         {"motion", json{{"kind", to_string(d.kind)},
+                                         {"axis", to_string(d.axis)},
+                                         {"sense", to_string(d.sense)},
+                                         {"frequency_hz", d.frequency_hz},
                                          {"amplitude_m", d.amplitude_m}}}});
   }
   json transitions = json::array();
@@ -265,8 +281,10 @@ SetManifest set_from_json(const json& j, const std::string& file, Diagnostics& d
   }
   m.version = static_cast<int>(root.integer("version", 0, 1'000'000));
   if (m.version != kSetFormatVersion) {
-    root.report("version", "set format version " + std::to_string(m.version) + " is not supported (this reader knows " +
-                               std::to_string(kSetFormatVersion) + ")", kRebakeFix);
+    root.report("version",
+                "set format version " + std::to_string(m.version) + " is not supported (this reader knows " +
+                    std::to_string(kSetFormatVersion) + ")",
+                kRebakeFix);
     return m;
   }
   m.name = root.string("name");
@@ -285,10 +303,13 @@ SetManifest set_from_json(const json& j, const std::string& file, Diagnostics& d
 }
 
 void validate_set_manifest(const SetManifest& m, const std::string& file, Diagnostics& diag) {
-  auto bad = [&](const std::string& key, const std::string& msg) { diag.add(Diagnostic{file, 0, 0, key, msg, kRebakeFix}); };
+  auto bad = [&](const std::string& key, const std::string& msg) {
+    diag.add(Diagnostic{file, 0, 0, key, msg, kRebakeFix});
+  };
   if (m.format != kSetFormat) bad("format", "expected '" + std::string(kSetFormat) + "'");
   if (m.version != kSetFormatVersion) bad("version", "expected " + std::to_string(kSetFormatVersion));
-  if (!is_valid_set_name(m.name)) bad("name", "'" + m.name + "' is not a set name (1 to 64 characters of a-z, 0-9, '_', '-')");
+  if (!is_valid_set_name(m.name))
+    bad("name", "'" + m.name + "' is not a set name (1 to 64 characters of a-z, 0-9, '_', '-')");
   if (m.clips.empty() || m.clips.size() > static_cast<std::size_t>(kMaxSetClips)) {
     bad("clips", std::to_string(m.clips.size()) + " clips is outside 1.." + std::to_string(kMaxSetClips));
     return;
@@ -362,7 +383,8 @@ void write_set_manifest(const SetManifest& m, const fs::path& dir) {
   Diagnostics diag;
   validate_set_manifest(m, file_path.string(), diag);
   if (!diag.empty()) {
-    throw UserError(ExitCode::kRuntime, "internal error: refusing to write an invalid set manifest: " + format(diag.items().front()));
+    throw UserError(ExitCode::kRuntime,
+                    "internal error: refusing to write an invalid set manifest: " + format(diag.items().front()));
   }
   StagedPath staged(file_path);
   {

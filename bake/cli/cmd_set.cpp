@@ -18,10 +18,12 @@ void add_set_command(CLI::App& app, CommonOptions& common, CommandTable& table) 
       "A rerun after an interruption bakes only what is missing.");
   sub->add_option("set", opts->set_file, "The set file (YAML)")->required();
   sub->add_option("-o,--out", opts->out, "Output directory (created if missing)")->required();
-  sub->add_option("--jobs", opts->jobs, "Clips baked at once (0 = half the cores, at least 1); output is identical for any value")
+  sub->add_option("--jobs", opts->jobs,
+                  "Clips baked at once (0 = half the cores, at least 1); output is identical for any value")
       ->check(CLI::Range(0, 256))
       ->capture_default_str();
-  sub->add_option("--threads", opts->threads, "Worker threads in all, shared by the clips baking at once (0 = all cores)")
+  sub->add_option("--threads", opts->threads,
+                  "Worker threads in all, shared by the clips baking at once (0 = all cores)")
       ->check(CLI::Range(0, 256))
       ->capture_default_str();
   add_common_options(*sub, common);

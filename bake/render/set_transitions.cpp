@@ -100,7 +100,9 @@ std::vector<Candidate> per_frame_candidates(const SetClipFeatures& a, const SetC
       const double c = transposed ? screen(l, k) : screen(k, l);
       if (c <= bound) row.push_back({k, l, c});
     }
-    const auto cheaper = [](const Candidate& x, const Candidate& y) { return std::tie(x.cost, x.to) < std::tie(y.cost, y.to); };
+    const auto cheaper = [](const Candidate& x, const Candidate& y) {
+      return std::tie(x.cost, x.to) < std::tie(y.cost, y.to);
+    };
     const std::size_t n = std::min(row.size(), spare);
     std::partial_sort(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(n), row.end(), cheaper);
     row.resize(n);
@@ -179,7 +181,8 @@ std::vector<atlas::SetTransition> find_set_transitions(const std::vector<SetClip
   std::vector<std::pair<int, int>> pairs;  // unordered: one product serves both directions
   for (int a = 0; a < static_cast<int>(clips.size()); ++a) {
     for (int b = a + 1; b < static_cast<int>(clips.size()); ++b) {
-      if (clips[a].masses != clips[b].masses) throw UserError(ExitCode::kRuntime, "internal error: clips of different portions");
+      if (clips[a].masses != clips[b].masses)
+        throw UserError(ExitCode::kRuntime, "internal error: clips of different portions");
       pairs.emplace_back(a, b);
     }
   }
@@ -195,7 +198,8 @@ std::vector<atlas::SetTransition> find_set_transitions(const std::vector<SetClip
       append(found[p], b, a, limit_pair(per_frame_candidates(fb, fa, screen, true, options), options));
     }
   };
-  const std::size_t workers = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), 1, std::max<std::size_t>(1, pairs.size()));
+  const std::size_t workers = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), 1,
+                                                      std::max<std::size_t>(1, pairs.size()));
   std::vector<std::thread> pool;
   for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work, t, workers);
   work(0, workers);

@@ -44,15 +44,16 @@ struct SetTransitionOptions {
 struct SetClipFeatures {
   int frames = 0;
   int masses = 0;
-  double diameter_m = 0.0;   ///< the clip's mean noodle diameter
-  std::vector<double> rel;   ///< [F x P x 3] X_k,i, m (frame-major: frame k is 3P values)
+  double diameter_m = 0.0;  ///< the clip's mean noodle diameter
+  std::vector<double> rel;  ///< [F x P x 3] X_k,i, m (frame-major: frame k is 3P values)
 };
 
 /// Features of clip frames [first_frame, first_frame + frame_count) (the atlas's frames).
 SetClipFeatures set_clip_features(const clip::Clip& clip, int first_frame, int frame_count);
 
 /// cost(a:k, b:l) computed directly from the definition.
-double set_transition_cost(const SetClipFeatures& a, int k, const SetClipFeatures& b, int l, double velocity_weight_frames);
+double set_transition_cost(const SetClipFeatures& a, int k, const SetClipFeatures& b, int l,
+                           double velocity_weight_frames);
 
 /// Every kept transition between the clips (indices into `clips`), sorted by (from_clip,
 /// from_frame, cost, to_clip, to_frame) as set.json wants. Work is split over `threads`

@@ -23,8 +23,8 @@
 #include "atlas/staged_path.hpp"
 #include "bake/clip/clip_io.hpp"
 #include "bake/render/render_job.hpp"
-#include "bake/render/sha256.hpp"
 #include "bake/render/set_transitions.hpp"
+#include "bake/render/sha256.hpp"
 #include "bake/set/set_file.hpp"
 
 namespace np::bake {
@@ -41,9 +41,9 @@ enum class Work { kNone, kRender, kSimulate };
 /// What one clip needs, decided before any work.
 struct ClipPlan {
   Work work = Work::kSimulate;
-  bool resume = false;     ///< a partial clip.h5 of the same scene is there
+  bool resume = false;  ///< a partial clip.h5 of the same scene is there
   long long resume_frame = 0;
-  std::string reason;      ///< why it is (not) baked, for the progress line
+  std::string reason;  ///< why it is (not) baked, for the progress line
 };
 
 /// The render options an atlas was made with, resolved against the scene (render.json).
@@ -170,7 +170,8 @@ void write_stamp(const fs::path& dir, const json& stamp) {
   {
     std::ofstream o(staged.temp(), std::ios::binary);
     o << stamp.dump(1) << '\n';
-    if (!o.flush()) fail_io((dir / kStampFile).string(), "cannot write the render stamp", "check free space and permissions");
+    if (!o.flush())
+      fail_io((dir / kStampFile).string(), "cannot write the render stamp", "check free space and permissions");
   }
   staged.commit();
 }
@@ -184,11 +185,14 @@ bool bake_clip(SetRun& run, std::size_t i) {
   fs::create_directories(dir);
   const Clock::time_point t0 = Clock::now();
   if (plan.work == Work::kSimulate) {
-    run.reporter.state(c.name, "simulating", plan.resume ? "simulating (resuming at frame " + std::to_string(plan.resume_frame) + ")" : "simulating",
-                       {{"resume_frame", plan.resume ? plan.resume_frame : 0}, {"threads", run.threads_per_clip}});
+    run.reporter.state(
+        c.name, "simulating",
+        plan.resume ? "simulating (resuming at frame " + std::to_string(plan.resume_frame) + ")" : "simulating",
+        {{"resume_frame", plan.resume ? plan.resume_frame : 0}, {"threads", run.threads_per_clip}});
     const int rc = run.simulate(c.scene_path.string(), (dir / "clip.h5").string(), plan.resume, run.threads_per_clip);
     if (rc == to_int(ExitCode::kInterrupted)) return false;
-    if (rc != to_int(ExitCode::kOk)) throw UserError(static_cast<ExitCode>(rc), c.where + ": simulating clip '" + c.name + "' failed");
+    if (rc != to_int(ExitCode::kOk))
+      throw UserError(static_cast<ExitCode>(rc), c.where + ": simulating clip '" + c.name + "' failed");
   }
   const double sim_s = seconds_since(t0);
   run.reporter.state(c.name, "rendering", "rendering", {{"simulate_s", sim_s}});
@@ -205,7 +209,9 @@ bool bake_clip(SetRun& run, std::size_t i) {
   render::run_render(job, ProgressMode::kNone, true, quiet_summary);
   write_stamp(dir, render_stamp(c, scene, run.set.atlas_frames[i]));
   const double total_s = seconds_since(t0);
-  run.reporter.state(c.name, "done", "done in " + fixed(total_s, 1) + " s (simulate " + fixed(sim_s, 1) + " s, render " + fixed(total_s - sim_s, 1) + " s)",
+  run.reporter.state(c.name, "done",
+                     "done in " + fixed(total_s, 1) + " s (simulate " + fixed(sim_s, 1) + " s, render " +
+                         fixed(total_s - sim_s, 1) + " s)",
                      {{"simulate_s", sim_s}, {"render_s", total_s - sim_s}});
   return true;
 }
@@ -250,23 +256,29 @@ int all_threads() { return std::max(1, static_cast<int>(std::thread::hardware_co
 std::vector<atlas::SetTransition> cross_transitions(const LoadedSet& ls, const fs::path& out, int threads) {
   std::vector<render::SetClipFeatures> features;
   for (std::size_t i = 0; i < ls.set.clips.size(); ++i) {
-    if (interrupt_requested()) throw UserError(ExitCode::kInterrupted, "set interrupted before the transitions; run the same bake set again to finish it");
+    if (interrupt_requested())
+      throw UserError(ExitCode::kInterrupted,
+                      "set interrupted before the transitions; run the same bake set again to finish it");
     const clip::Clip c = clip::read_clip((out / ls.set.clips[i].name / "clip.h5").string());
     features.push_back(render::set_clip_features(c, ls.set.clips[i].render.first_frame, ls.atlas_frames[i]));
   }
   std::vector<atlas::SetTransition> t = render::find_set_transitions(features, ls.set.transitions, threads);
-  if (interrupt_requested()) throw UserError(ExitCode::kInterrupted, "set interrupted during the transitions; run the same bake set again to finish it");
+  if (interrupt_requested())
+    throw UserError(ExitCode::kInterrupted,
+                    "set interrupted during the transitions; run the same bake set again to finish it");
   if (t.size() > static_cast<std::size_t>(atlas::kMaxSetTransitions)) {
     const SourcePos p = ls.set.where.at("transitions");
     throw UserError(ExitCode::kBadInput,
                     Diagnostic{ls.set.file, p.line, p.column, "transitions",
-                               std::to_string(t.size()) + " transitions exceed set.json's limit of " + std::to_string(atlas::kMaxSetTransitions),
+                               std::to_string(t.size()) + " transitions exceed set.json's limit of " +
+                                   std::to_string(atlas::kMaxSetTransitions),
                                "lower transitions.max_cost or per_frame, or set per_pair"});
   }
   return t;
 }
 
-atlas::SetManifest set_manifest(const LoadedSet& ls, const fs::path& out, std::vector<atlas::SetTransition> transitions) {
+atlas::SetManifest set_manifest(const LoadedSet& ls, const fs::path& out,
+                                std::vector<atlas::SetTransition> transitions) {
   atlas::SetManifest m;
   m.name = ls.set.name;
   for (const SetClipSpec& c : ls.set.clips) {
@@ -317,18 +329,22 @@ int bake_set(const SetBakeOptions& options, const SimulateFn& simulate, std::ost
     const ClipPlan& p = run.plans.back();
     pending += p.work != Work::kNone ? 1 : 0;
     run.reporter.state(ls.set.clips[i].name, p.work == Work::kNone ? "complete" : "pending",
-                       p.work == Work::kNone ? "complete, not baked again" : "to bake (" + p.reason + ")", {{"reason", p.reason}});
+                       p.work == Work::kNone ? "complete, not baked again" : "to bake (" + p.reason + ")",
+                       {{"reason", p.reason}});
   }
   // A set.json must never describe atlases that are about to change.
   if (pending > 0) fs::remove(out / atlas::kSetManifestFile, ec);
   const int jobs = std::clamp(options.jobs > 0 ? options.jobs : default_jobs(), 1, std::max(1, pending));
   const int threads = options.threads > 0 ? options.threads : all_threads();
   run.threads_per_clip = std::max(1, threads / jobs);
-  run.reporter.event("plan", {{"clips", ls.set.clips.size()}, {"to_bake", pending}, {"jobs", jobs}, {"threads_per_clip", run.threads_per_clip}});
+  run.reporter.event("plan", {{"clips", ls.set.clips.size()},
+                              {"to_bake", pending},
+                              {"jobs", jobs},
+                              {"threads_per_clip", run.threads_per_clip}});
   const double bake_t0 = seconds_since(t0);
   if (!bake_clips(run, jobs)) {
-    std::cerr << "bake: set interrupted; finished clips and checkpoints are kept (continue with: bake set " << options.set_file << " -o "
-              << options.out << ")\n";
+    std::cerr << "bake: set interrupted; finished clips and checkpoints are kept (continue with: bake set "
+              << options.set_file << " -o " << options.out << ")\n";
     return to_int(ExitCode::kInterrupted);
   }
   const double bake_s = seconds_since(t0) - bake_t0;
@@ -336,13 +352,17 @@ int bake_set(const SetBakeOptions& options, const SimulateFn& simulate, std::ost
   atlas::SetManifest m = set_manifest(ls, out, cross_transitions(ls, out, threads));
   const double transitions_s = seconds_since(tt);
   atlas::write_set_manifest(m, out);
-  run.reporter.event("done", {{"set", (out / atlas::kSetManifestFile).string()}, {"clips", m.clips.size()}, {"baked", pending},
-                              {"transitions", m.transitions.size()}, {"bake_s", bake_s}, {"transitions_s", transitions_s},
+  run.reporter.event("done", {{"set", (out / atlas::kSetManifestFile).string()},
+                              {"clips", m.clips.size()},
+                              {"baked", pending},
+                              {"transitions", m.transitions.size()},
+                              {"bake_s", bake_s},
+                              {"transitions_s", transitions_s},
                               {"wall_s", seconds_since(t0)}});
   if (!options.quiet && options.progress != ProgressMode::kJson) {
-    summary << "bake: wrote " << (out / atlas::kSetManifestFile).string() << ": " << m.clips.size() << " clips (" << pending << " baked in "
-            << fixed(bake_s, 1) << " s, " << jobs << " at a time), " << m.transitions.size() << " cross-clip transitions found in "
-            << fixed(transitions_s, 2) << " s\n";
+    summary << "bake: wrote " << (out / atlas::kSetManifestFile).string() << ": " << m.clips.size() << " clips ("
+            << pending << " baked in " << fixed(bake_s, 1) << " s, " << jobs << " at a time), " << m.transitions.size()
+            << " cross-clip transitions found in " << fixed(transitions_s, 2) << " s\n";
   }
   return to_int(ExitCode::kOk);
 }

@@ -28,12 +28,12 @@ namespace np::bake {
 using SimulateFn = std::function<int(const std::string& scene, const std::string& out, bool resume, int threads)>;
 
 struct SetBakeOptions {
-  std::string set_file;     ///< the set YAML
-  std::string out;          ///< OUTDIR
-  int jobs = 0;             ///< clips baked at once; 0 = max(1, cores / 2)
-  int threads = 0;          ///< worker threads in all; 0 = all cores. Each clip gets threads / jobs.
+  std::string set_file;  ///< the set YAML
+  std::string out;       ///< OUTDIR
+  int jobs = 0;          ///< clips baked at once; 0 = max(1, cores / 2)
+  int threads = 0;       ///< worker threads in all; 0 = all cores. Each clip gets threads / jobs.
   ProgressMode progress = ProgressMode::kNone;  ///< bar: a line per clip state on stderr; json: events on stdout
-  bool quiet = false;       ///< no summary
+  bool quiet = false;                           ///< no summary
 };
 
 /// Runs the whole set bake; returns the exit code (0, or 130 interrupted: every clip keeps its

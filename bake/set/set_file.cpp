@@ -30,7 +30,9 @@ void read_render(MapReader r, SetRenderOptions& o) {
   if (r.has("frame_count")) o.frame_count = static_cast<int>(r.integer("frame_count", 1, 1, atlas::kMaxFrames));
   if (r.has("frame_size_px")) {
     const int px = static_cast<int>(r.integer("frame_size_px", 256, 2, atlas::kMaxPagePx));
-    if (px % 2 != 0) r.error("frame_size_px", "frame size " + std::to_string(px) + " px is odd", "use an even number of pixels such as 256");
+    if (px % 2 != 0)
+      r.error("frame_size_px", "frame size " + std::to_string(px) + " px is odd",
+              "use an even number of pixels such as 256");
     o.frame_size_px = px;
   }
   if (r.has("supersample")) o.supersample = static_cast<int>(r.integer("supersample", 2, 1, 4));
@@ -41,10 +43,14 @@ void read_render(MapReader r, SetRenderOptions& o) {
 /// The keys each motion kind takes besides `kind` (docs/set-format.md, clips[].motion).
 std::vector<std::string> motion_keys(atlas::MotionKind k) {
   switch (k) {
-    case atlas::MotionKind::kRest: return {};
-    case atlas::MotionKind::kSwing: return {"axis", "frequency_hz", "amplitude_m"};
-    case atlas::MotionKind::kCircle: return {"sense", "frequency_hz", "amplitude_m"};
-    case atlas::MotionKind::kJerk: return {"axis", "amplitude_m"};
+    case atlas::MotionKind::kRest:
+      return {};
+    case atlas::MotionKind::kSwing:
+      return {"axis", "frequency_hz", "amplitude_m"};
+    case atlas::MotionKind::kCircle:
+      return {"sense", "frequency_hz", "amplitude_m"};
+    case atlas::MotionKind::kJerk:
+      return {"axis", "amplitude_m"};
   }
   return {};
 }
@@ -73,11 +79,13 @@ void read_motion(MapReader r, atlas::MotionDescriptor& d) {
     r.error(k, "does not apply to a " + kind + " motion", "remove it; a " + kind + " takes " + joined(keys));
   }
   if (takes("axis")) {
-    if (!r.has("axis")) r.error("axis", "required key is missing", "add 'axis: x' (left-right) or 'axis: y' (forward-back)");
+    if (!r.has("axis"))
+      r.error("axis", "required key is missing", "add 'axis: x' (left-right) or 'axis: y' (forward-back)");
     d.axis = *atlas::motion_axis_from_string(r.choice("axis", "x", {"x", "y"}));
   }
   if (takes("sense")) {
-    if (!r.has("sense")) r.error("sense", "required key is missing", "add 'sense: ccw' or 'sense: cw' (seen from above)");
+    if (!r.has("sense"))
+      r.error("sense", "required key is missing", "add 'sense: ccw' or 'sense: cw' (seen from above)");
     d.sense = *atlas::motion_sense_from_string(r.choice("sense", "ccw", {"ccw", "cw"}));
   }
   if (takes("frequency_hz")) d.frequency_hz = r.required_number("frequency_hz", {0.0, 20.0, true, false});
@@ -99,7 +107,8 @@ SetClipSpec read_clip(MapReader r, const fs::path& base) {
   c.where = r.path();
   c.name = required_string(r, "name", "add 'name:' with a clip name of a-z, 0-9, '_' and '-'");
   if (!c.name.empty() && !atlas::is_valid_set_name(c.name)) {
-    r.error("name", "'" + c.name + "' is not a clip name", "use 1 to 64 characters of a-z, 0-9, '_' and '-' (it names the clip's directory)");
+    r.error("name", "'" + c.name + "' is not a clip name",
+            "use 1 to 64 characters of a-z, 0-9, '_' and '-' (it names the clip's directory)");
   }
   c.scene = required_string(r, "scene", "add 'scene:' with the clip's scene file, relative to the set file");
   c.scene_path = fs::path(c.scene).is_absolute() ? fs::path(c.scene) : base / c.scene;
@@ -117,7 +126,8 @@ std::optional<SetFile> parse_document(const yaml::Document& doc, Diagnostics& di
   const std::size_t before = diag.size();
   // yaml_strict reads an empty or comment-only file as an empty mapping.
   if (!doc.root.IsDefined() || doc.root.IsNull() || (doc.root.IsMap() && doc.root.size() == 0)) {
-    diag.add({doc.file, 0, 0, "", "the set file is empty (or only comments)", "write a set: 'name:' and 'clips:'; " + std::string(kDocs)});
+    diag.add({doc.file, 0, 0, "", "the set file is empty (or only comments)",
+              "write a set: 'name:' and 'clips:'; " + std::string(kDocs)});
     return std::nullopt;
   }
   if (!doc.root.IsMap()) {
@@ -133,11 +143,15 @@ std::optional<SetFile> parse_document(const yaml::Document& doc, Diagnostics& di
     root.error("name", "'" + s.name + "' is not a set name", "use 1 to 64 characters of a-z, 0-9, '_' and '-'");
   }
   const fs::path base = fs::path(doc.file).parent_path();
-  if (!root.has("clips")) root.error("clips", "required key is missing", "add 'clips:' with at least one clip; " + std::string(kDocs));
+  if (!root.has("clips"))
+    root.error("clips", "required key is missing", "add 'clips:' with at least one clip; " + std::string(kDocs));
   for (MapReader c : root.maps("clips")) s.clips.push_back(read_clip(c, base));
-  if (root.has("clips") && s.clips.empty()) root.error("clips", "the set has no clips", "list at least one clip under 'clips:'");
+  if (root.has("clips") && s.clips.empty())
+    root.error("clips", "the set has no clips", "list at least one clip under 'clips:'");
   if (s.clips.size() > static_cast<std::size_t>(atlas::kMaxSetClips)) {
-    root.error("clips", std::to_string(s.clips.size()) + " clips exceed the limit of " + std::to_string(atlas::kMaxSetClips), "split the set");
+    root.error("clips",
+               std::to_string(s.clips.size()) + " clips exceed the limit of " + std::to_string(atlas::kMaxSetClips),
+               "split the set");
   }
   read_transitions(root.map("transitions"), s.transitions);
   root.finish();
@@ -151,7 +165,8 @@ Diagnostic at(const SetFile& s, const std::string& key, std::string message, std
 }
 
 std::string portion_text(const Scene& sc) {
-  return std::to_string(sc.model.noodles.count) + " noodles of " + std::to_string(sc.model.noodles.masses_per_noodle) + " masses";
+  return std::to_string(sc.model.noodles.count) + " noodles of " + std::to_string(sc.model.noodles.masses_per_noodle) +
+         " masses";
 }
 
 // Cross-clip costs compare noodle i with noodle i and frame k with frame l in time, so every
@@ -161,7 +176,8 @@ void check_against_first(const LoadedSet& ls, std::size_t i, Diagnostics& diag) 
   const Scene& b = ls.scenes[i];
   const SetClipSpec& c = ls.set.clips[i];
   const std::string first = "clip '" + ls.set.clips.front().name + "' (" + ls.set.clips.front().scene + ")";
-  if (a.model.noodles.count != b.model.noodles.count || a.model.noodles.masses_per_noodle != b.model.noodles.masses_per_noodle) {
+  if (a.model.noodles.count != b.model.noodles.count ||
+      a.model.noodles.masses_per_noodle != b.model.noodles.masses_per_noodle) {
     diag.add(at(ls.set, c.where + ".scene",
                 "scene '" + c.scene + "' has " + portion_text(b) + " but " + first + " has " + portion_text(a) +
                     "; the clips of a set must share one portion",
@@ -188,8 +204,8 @@ int atlas_frames(const LoadedSet& ls, std::size_t i, Diagnostics& diag) {
   const int count = c.render.frame_count.value_or(total - c.render.first_frame);
   if (c.render.first_frame + count > total) {
     diag.add(at(ls.set, c.where + ".render.frame_count",
-                std::to_string(count) + " frames from frame " + std::to_string(c.render.first_frame) + " run past the scene's " +
-                    std::to_string(total) + " frames",
+                std::to_string(count) + " frames from frame " + std::to_string(c.render.first_frame) +
+                    " run past the scene's " + std::to_string(total) + " frames",
                 "use at most " + std::to_string(total - c.render.first_frame)));
     return 0;
   }
@@ -202,12 +218,14 @@ bool load_scenes(LoadedSet& ls, Diagnostics& diag) {
     const SetClipSpec& c = ls.set.clips[i];
     for (std::size_t j = 0; j < i; ++j) {
       if (ls.set.clips[j].name == c.name) {
-        diag.add(at(ls.set, c.where + ".name", "clip name '" + c.name + "' is also " + ls.set.clips[j].where + "'s", "give each clip its own name"));
+        diag.add(at(ls.set, c.where + ".name", "clip name '" + c.name + "' is also " + ls.set.clips[j].where + "'s",
+                    "give each clip its own name"));
       }
     }
     std::error_code ec;
     if (!fs::is_regular_file(c.scene_path, ec)) {
-      diag.add(at(ls.set, c.where + ".scene", "scene file '" + c.scene + "' does not exist (looked for " + c.scene_path.string() + ")",
+      diag.add(at(ls.set, c.where + ".scene",
+                  "scene file '" + c.scene + "' does not exist (looked for " + c.scene_path.string() + ")",
                   "give the scene's path relative to the set file"));
       continue;
     }
@@ -215,7 +233,8 @@ bool load_scenes(LoadedSet& ls, Diagnostics& diag) {
     std::optional<Scene> sc = load_scene(c.scene_path.string(), scene_diag);
     for (const Diagnostic& d : scene_diag.items()) diag.add(d);
     if (!sc) {
-      diag.add(at(ls.set, c.where + ".scene", "scene '" + c.scene + "' does not load (" + std::to_string(scene_diag.size()) + " problems above)",
+      diag.add(at(ls.set, c.where + ".scene",
+                  "scene '" + c.scene + "' does not load (" + std::to_string(scene_diag.size()) + " problems above)",
                   "fix the scene; 'bake validate " + c.scene_path.string() + "' lists its problems"));
       continue;
     }

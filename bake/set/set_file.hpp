@@ -24,30 +24,30 @@ namespace np::bake {
 
 /// The `render:` options of one clip: those of `bake render` (absent = its default).
 struct SetRenderOptions {
-  int first_frame = 0;                ///< first clip frame in the atlas, >= 0
-  std::optional<int> frame_count;     ///< frames from first_frame; absent: to the clip's end
-  std::optional<int> frame_size_px;   ///< absent: the scene's render.frame_size_px
-  std::optional<int> supersample;     ///< absent: the scene's render.supersample
-  int png_compression = 3;            ///< zlib level of the PNG pages, 0..9
+  int first_frame = 0;               ///< first clip frame in the atlas, >= 0
+  std::optional<int> frame_count;    ///< frames from first_frame; absent: to the clip's end
+  std::optional<int> frame_size_px;  ///< absent: the scene's render.frame_size_px
+  std::optional<int> supersample;    ///< absent: the scene's render.supersample
+  int png_compression = 3;           ///< zlib level of the PNG pages, 0..9
 };
 
 /// One clip of the set.
 struct SetClipSpec {
-  std::string name;                ///< [a-z0-9_-]+, unique; also its directory under OUTDIR
-  std::string scene;               ///< the scene path as written (relative to the set file)
-  std::filesystem::path scene_path;///< the scene path resolved against the set file's directory
+  std::string name;                  ///< [a-z0-9_-]+, unique; also its directory under OUTDIR
+  std::string scene;                 ///< the scene path as written (relative to the set file)
+  std::filesystem::path scene_path;  ///< the scene path resolved against the set file's directory
   SetRenderOptions render;
   atlas::MotionDescriptor motion;
-  std::string where;               ///< key path of this clip in the set file ("clips[2]")
+  std::string where;  ///< key path of this clip in the set file ("clips[2]")
 };
 
 /// A parsed set file.
 struct SetFile {
-  std::string file;                     ///< path as given (diagnostics name it)
-  std::string name;                     ///< the set's name, [a-z0-9_-]+
+  std::string file;  ///< path as given (diagnostics name it)
+  std::string name;  ///< the set's name, [a-z0-9_-]+
   std::vector<SetClipSpec> clips;
   render::SetTransitionOptions transitions;
-  SourceMap where;                      ///< line:column of every key
+  SourceMap where;  ///< line:column of every key
 };
 
 /// A set file with every scene loaded: what `bake set` bakes.

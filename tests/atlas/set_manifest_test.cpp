@@ -20,8 +20,18 @@ SetManifest sample_set() {
   SetManifest m;
   m.name = "default";
   m.clips = {{"rest", "rest/atlas", "rest/clip.h5", 10, 28.0, {}},
-             {"swing-x", "swing-x/atlas", "swing-x/clip.h5", 12, 28.0, {MotionKind::kSwing, MotionAxis::kX, MotionSense::kNone, 1.5, 0.03}},
-             {"circle_1", "circle_1/atlas", "", 8, 28.0, {MotionKind::kCircle, MotionAxis::kNone, MotionSense::kCcw, 1.0, 0.02}}};
+             {"swing-x",
+              "swing-x/atlas",
+              "swing-x/clip.h5",
+              12,
+              28.0,
+              {MotionKind::kSwing, MotionAxis::kX, MotionSense::kNone, 1.5, 0.03}},
+             {"circle_1",
+              "circle_1/atlas",
+              "",
+              8,
+              28.0,
+              {MotionKind::kCircle, MotionAxis::kNone, MotionSense::kCcw, 1.0, 0.02}}};
   m.transitions = {{0, 0, 1, 3, 0.25}, {0, 0, 2, 1, 0.5}, {0, 9, 1, 11, 0.125}, {1, 4, 0, 2, 0.0}, {2, 7, 1, 0, 1.75}};
   return m;
 }
@@ -93,7 +103,8 @@ TEST_CASE("set.json is plain JSON in the documented layout", "[set_manifest]") {
 }
 
 TEST_CASE("motion names convert both ways", "[set_manifest]") {
-  for (const char* s : {"rest", "swing", "circle", "jerk"}) CHECK(np::atlas::to_string(*np::atlas::motion_kind_from_string(s)) == s);
+  for (const char* s : {"rest", "swing", "circle", "jerk"})
+    CHECK(np::atlas::to_string(*np::atlas::motion_kind_from_string(s)) == s);
   for (const char* s : {"none", "x", "y"}) CHECK(np::atlas::to_string(*np::atlas::motion_axis_from_string(s)) == s);
   for (const char* s : {"none", "ccw", "cw"}) CHECK(np::atlas::to_string(*np::atlas::motion_sense_from_string(s)) == s);
   CHECK_FALSE(np::atlas::motion_kind_from_string("stir"));
@@ -109,29 +120,67 @@ TEST_CASE("set manifest errors name the JSON key", "[set_manifest]") {
     return first_problem(j);
   };
   CHECK(with([](json& j) { j["format"] = "noodlepan-atlas"; }) ==
-        "set.json: error: format: 'noodlepan-atlas' is not a noodlepan set (expected 'noodlepan-set') (fix: point at a directory written by 'bake set')");
-  CHECK(with([](json& j) { j["version"] = 2; }).find("version: set format version 2 is not supported") != std::string::npos);
-  CHECK(with([](json& j) { j.erase("clips"); }) == "set.json: error: clips: missing (fix: rebake the set with 'bake set')");
-  CHECK(with([](json& j) { j["clips"] = json::array(); }).find("error: clips: expected an array of 1 to 64 clips") != std::string::npos);
-  CHECK(with([](json& j) { j["clips"][1]["name"] = "Swing X"; }).find("error: clips[1].name: 'Swing X' is not a clip name") != std::string::npos);
-  CHECK(with([](json& j) { j["clips"][2]["name"] = "rest"; }).find("error: clips[2].name: 'rest' names two clips") != std::string::npos);
-  CHECK(with([](json& j) { j["clips"][0]["atlas"] = "../elsewhere"; }).find("error: clips[0].atlas: '../elsewhere' is not a relative path inside the set directory") != std::string::npos);
-  CHECK(with([](json& j) { j["clips"][0]["clip"] = "/tmp/clip.h5"; }).find("error: clips[0].clip:") != std::string::npos);
-  CHECK(with([](json& j) { j["clips"][0]["frame_count"] = 0; }).find("error: clips[0].frame_count: 0 is outside [1, 1000000]") != std::string::npos);
-  CHECK(with([](json& j) { j["clips"][0]["fps"] = -1.0; }).find("error: clips[0].fps: must be a positive number") != std::string::npos);
+        "set.json: error: format: 'noodlepan-atlas' is not a noodlepan set (expected 'noodlepan-set') (fix: point at a "
+        "directory written by 'bake set')");
+  CHECK(with([](json& j) { j["version"] = 2; }).find("version: set format version 2 is not supported") !=
+        std::string::npos);
+  CHECK(with([](json& j) { j.erase("clips"); }) ==
+        "set.json: error: clips: missing (fix: rebake the set with 'bake set')");
+  CHECK(with([](json& j) { j["clips"] = json::array(); }).find("error: clips: expected an array of 1 to 64 clips") !=
+        std::string::npos);
+  CHECK(with([](json& j) {
+          j["clips"][1]["name"] = "Swing X";
+        }).find("error: clips[1].name: 'Swing X' is not a clip name") != std::string::npos);
+  CHECK(with([](json& j) { j["clips"][2]["name"] = "rest"; }).find("error: clips[2].name: 'rest' names two clips") !=
+        std::string::npos);
+  CHECK(with([](json& j) {
+          j["clips"][0]["atlas"] = "../elsewhere";
+        }).find("error: clips[0].atlas: '../elsewhere' is not a relative path inside the set directory") !=
+        std::string::npos);
+  CHECK(with([](json& j) { j["clips"][0]["clip"] = "/tmp/clip.h5"; }).find("error: clips[0].clip:") !=
+        std::string::npos);
+  CHECK(with([](json& j) {
+          j["clips"][0]["frame_count"] = 0;
+        }).find("error: clips[0].frame_count: 0 is outside [1, 1000000]") != std::string::npos);
+  CHECK(with([](json& j) { j["clips"][0]["fps"] = -1.0; }).find("error: clips[0].fps: must be a positive number") !=
+        std::string::npos);
   CHECK(with([](json& j) { j["clips"][0]["motion"]["kind"] = "stir"; }) ==
-        "set.json: error: clips[0].motion.kind: 'stir' is not one of rest, swing, circle, jerk (fix: use one of rest, swing, circle, jerk)");
-  CHECK(with([](json& j) { j["clips"][1]["motion"]["axis"] = "none"; }).find("error: clips[1].motion.axis: a swing needs axis x or y") != std::string::npos);
-  CHECK(with([](json& j) { j["clips"][0]["motion"]["sense"] = "cw"; }).find("error: clips[0].motion.sense: must be 'none' for a rest") != std::string::npos);
-  CHECK(with([](json& j) { j["clips"][2]["motion"]["frequency_hz"] = 0.0; }).find("error: clips[2].motion.frequency_hz: a circle needs") != std::string::npos);
-  CHECK(with([](json& j) { j["clips"][1]["motion"].erase("amplitude_m"); }).find("error: clips[1].motion.amplitude_m: missing") != std::string::npos);
-  CHECK(with([](json& j) { j["transitions"][1] = json::array({0, 0, 1}); }).find("error: transitions[1]: expected [from_clip, from_frame, to_clip, to_frame, cost]") != std::string::npos);
-  CHECK(with([](json& j) { j["transitions"][1] = json::array({0, 0, 0, 1, 0.5}); }).find("error: transitions[1]: from_clip and to_clip are both 0") != std::string::npos);
-  CHECK(with([](json& j) { j["transitions"][1] = json::array({0, 0, 3, 1, 0.5}); }).find("error: transitions[1]: clip index outside 0..2") != std::string::npos);
-  CHECK(with([](json& j) { j["transitions"][2] = json::array({0, 10, 1, 1, 0.5}); }).find("error: transitions[2]: from_frame 10 is outside clip 'rest' (0..9)") != std::string::npos);
-  CHECK(with([](json& j) { j["transitions"][2] = json::array({0, 9, 2, 8, 0.5}); }).find("error: transitions[2]: to_frame 8 is outside clip 'circle_1' (0..7)") != std::string::npos);
-  CHECK(with([](json& j) { j["transitions"][2] = json::array({0, 9, 1, 1, -0.5}); }).find("error: transitions[2]: the cost must be finite") != std::string::npos);
-  CHECK(with([](json& j) { j["transitions"][1] = json::array({0, 0, 2, 1, 0.1}); }).find("error: transitions[1]: out of order") != std::string::npos);
+        "set.json: error: clips[0].motion.kind: 'stir' is not one of rest, swing, circle, jerk (fix: use one of rest, "
+        "swing, circle, jerk)");
+  CHECK(with([](json& j) {
+          j["clips"][1]["motion"]["axis"] = "none";
+        }).find("error: clips[1].motion.axis: a swing needs axis x or y") != std::string::npos);
+  CHECK(with([](json& j) {
+          j["clips"][0]["motion"]["sense"] = "cw";
+        }).find("error: clips[0].motion.sense: must be 'none' for a rest") != std::string::npos);
+  CHECK(with([](json& j) {
+          j["clips"][2]["motion"]["frequency_hz"] = 0.0;
+        }).find("error: clips[2].motion.frequency_hz: a circle needs") != std::string::npos);
+  CHECK(with([](json& j) {
+          j["clips"][1]["motion"].erase("amplitude_m");
+        }).find("error: clips[1].motion.amplitude_m: missing") != std::string::npos);
+  CHECK(with([](json& j) {
+          j["transitions"][1] = json::array({0, 0, 1});
+        }).find("error: transitions[1]: expected [from_clip, from_frame, to_clip, to_frame, cost]") !=
+        std::string::npos);
+  CHECK(with([](json& j) {
+          j["transitions"][1] = json::array({0, 0, 0, 1, 0.5});
+        }).find("error: transitions[1]: from_clip and to_clip are both 0") != std::string::npos);
+  CHECK(with([](json& j) {
+          j["transitions"][1] = json::array({0, 0, 3, 1, 0.5});
+        }).find("error: transitions[1]: clip index outside 0..2") != std::string::npos);
+  CHECK(with([](json& j) {
+          j["transitions"][2] = json::array({0, 10, 1, 1, 0.5});
+        }).find("error: transitions[2]: from_frame 10 is outside clip 'rest' (0..9)") != std::string::npos);
+  CHECK(with([](json& j) {
+          j["transitions"][2] = json::array({0, 9, 2, 8, 0.5});
+        }).find("error: transitions[2]: to_frame 8 is outside clip 'circle_1' (0..7)") != std::string::npos);
+  CHECK(with([](json& j) {
+          j["transitions"][2] = json::array({0, 9, 1, 1, -0.5});
+        }).find("error: transitions[2]: the cost must be finite") != std::string::npos);
+  CHECK(with([](json& j) {
+          j["transitions"][1] = json::array({0, 0, 2, 1, 0.1});
+        }).find("error: transitions[1]: out of order") != std::string::npos);
 }
 
 TEST_CASE("safe set paths stay inside the set directory", "[set_manifest]") {

@@ -30,7 +30,8 @@ using np::test::run_command;
 std::string bake() { return (np::test::binary_dir() / "bake/cli/bake").string(); }
 
 std::string scene(const std::string& seed, const std::string& duration_s) {
-  std::string s = np::test::tiny_scene("", "render: {frame_size_px: 64, supersample: 1}\noutput: {checkpoint_every_s: 0.2}\n", duration_s);
+  std::string s = np::test::tiny_scene(
+      "", "render: {frame_size_px: 64, supersample: 1}\noutput: {checkpoint_every_s: 0.2}\n", duration_s);
   s.replace(s.find("seed: 11"), 8, "seed: " + seed);
   return s;
 }
@@ -138,7 +139,8 @@ TEST_CASE("bake set: bakes every clip into OUTDIR and writes a set.json the read
   // rest and twin are one scene: atlas frame k of rest is twin's frame k - 2, at cost 0.
   int twins = 0;
   for (const auto& t : m.transitions) {
-    if (t.from_clip == 0 && t.to_clip == 1 && t.to_frame == t.from_frame - 2 && t.from_frame >= 3 && t.from_frame <= 24) {
+    if (t.from_clip == 0 && t.to_clip == 1 && t.to_frame == t.from_frame - 2 && t.from_frame >= 3 &&
+        t.from_frame <= 24) {
       CHECK(t.cost == 0.0);
       ++twins;
     }
@@ -156,7 +158,8 @@ TEST_CASE("bake set: a rerun bakes nothing, and a changed scene rebakes only its
   const auto mtime = fs::last_write_time(dir / "out/slow/clip.h5");
   auto r = run_command({bake(), "set", set.string(), "-o", out, "--progress", "json"});
   REQUIRE(r.exit_code == 0);
-  for (const char* name : {"rest", "twin", "slow"}) CHECK(states(events(r.out), name) == std::vector<std::string>{"complete"});
+  for (const char* name : {"rest", "twin", "slow"})
+    CHECK(states(events(r.out), name) == std::vector<std::string>{"complete"});
   CHECK(slurp(dir / "out/set.json") == manifest);
   CHECK(fs::last_write_time(dir / "out/slow/clip.h5") == mtime);
   // A new seed for twin, and new render options for rest: twin is simulated again, rest only rendered.
@@ -178,10 +181,12 @@ TEST_CASE("bake set: --jobs 1 and --jobs 2 give identical set.json, clips and at
   np::test::TempDir dir("e2e-set");
   const fs::path set = write_set(dir);
   const auto t0 = std::chrono::steady_clock::now();
-  auto r = run_command({bake(), "set", set.string(), "-o", (dir / "one").string(), "--jobs", "1", "--threads", "2", "-q"});
+  auto r =
+      run_command({bake(), "set", set.string(), "-o", (dir / "one").string(), "--jobs", "1", "--threads", "2", "-q"});
   const auto t1 = std::chrono::steady_clock::now();
   REQUIRE(r.exit_code == 0);
-  r = run_command({bake(), "set", set.string(), "-o", (dir / "two").string(), "--jobs", "2", "--threads", "2", "--progress", "json"});
+  r = run_command({bake(), "set", set.string(), "-o", (dir / "two").string(), "--jobs", "2", "--threads", "2",
+                   "--progress", "json"});
   const auto t2 = std::chrono::steady_clock::now();
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
@@ -246,7 +251,9 @@ TEST_CASE("bake set: a bad set file is exit 2 with one line naming file:line:col
   const auto bad = dir.write("bad.yaml", "name: tiny\nclips:\n  - {name: rest, scene: a.yaml, motion: {kind: stir}}\n");
   const auto r = run_command({bake(), "set", bad.string(), "-o", (dir / "out").string()});
   CHECK(r.exit_code == 2);
-  CHECK(r.err == "bake: " + bad.string() + ":3:48: error: clips[0].motion.kind: unknown value 'stir' (fix: use one of: rest, swing, circle, jerk)\n");
+  CHECK(r.err ==
+        "bake: " + bad.string() +
+            ":3:48: error: clips[0].motion.kind: unknown value 'stir' (fix: use one of: rest, swing, circle, jerk)\n");
   CHECK_FALSE(fs::exists(dir / "out"));
 }
 

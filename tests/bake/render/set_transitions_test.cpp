@@ -16,7 +16,8 @@ using np::render::SetTransitionOptions;
 
 /// The definition, read off the clip with no shared code: pan-frame positions relative to the
 /// pan-frame centroid, central differences within [first, first + count).
-double reference_cost(const np::clip::Clip& a, int fa, int ka, int na, const np::clip::Clip& b, int fb, int kb, int nb, double w) {
+double reference_cost(const np::clip::Clip& a, int fa, int ka, int na, const np::clip::Clip& b, int fb, int kb, int nb,
+                      double w) {
   const int p = a.mass_count();
   auto rel = [p](const np::clip::Clip& c, int f) {
     std::vector<float> x(static_cast<std::size_t>(p) * 3);
@@ -67,7 +68,8 @@ bool same_list(const std::vector<np::atlas::SetTransition>& x, const std::vector
   if (x.size() != y.size()) return false;
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (std::tie(x[i].from_clip, x[i].from_frame, x[i].to_clip, x[i].to_frame, x[i].cost) !=
-        std::tie(y[i].from_clip, y[i].from_frame, y[i].to_clip, y[i].to_frame, y[i].cost)) return false;
+        std::tie(y[i].from_clip, y[i].from_frame, y[i].to_clip, y[i].to_frame, y[i].cost))
+      return false;
   }
   return true;
 }
@@ -102,14 +104,17 @@ TEST_CASE("set transitions: a shifted copy costs the same (centroid alignment)",
   const np::clip::Clip a = np::test::make_stirred_clip(5, 7, 30, 17);
   const np::clip::Clip b = np::test::make_stirred_clip(5, 7, 30, 23);
   np::clip::Clip shifted = b;
-  for (std::size_t i = 0; i < shifted.positions.size(); ++i) shifted.positions[i] += i % 3 == 0 ? 0.03f : i % 3 == 1 ? -0.02f : 0.01f;
-  for (std::size_t i = 0; i < shifted.centroid.size(); ++i) shifted.centroid[i] += i % 3 == 0 ? 0.03f : i % 3 == 1 ? -0.02f : 0.01f;
+  for (std::size_t i = 0; i < shifted.positions.size(); ++i)
+    shifted.positions[i] += i % 3 == 0 ? 0.03f : i % 3 == 1 ? -0.02f : 0.01f;
+  for (std::size_t i = 0; i < shifted.centroid.size(); ++i)
+    shifted.centroid[i] += i % 3 == 0 ? 0.03f : i % 3 == 1 ? -0.02f : 0.01f;
   const SetClipFeatures fa = np::render::set_clip_features(a, 0, 30);
   const SetClipFeatures fb = np::render::set_clip_features(b, 0, 30);
   const SetClipFeatures fs = np::render::set_clip_features(shifted, 0, 30);
   for (int k = 0; k < 30; k += 3) {
     for (int l = 0; l < 30; l += 5) {
-      CHECK(np::render::set_transition_cost(fa, k, fs, l, 4.0) == Approx(np::render::set_transition_cost(fa, k, fb, l, 4.0)).margin(1e-4));
+      CHECK(np::render::set_transition_cost(fa, k, fs, l, 4.0) ==
+            Approx(np::render::set_transition_cost(fa, k, fb, l, 4.0)).margin(1e-4));
     }
   }
 }
@@ -127,7 +132,8 @@ TEST_CASE("set transitions: costs and choices agree with a brute-force reference
   }
   std::nth_element(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(all.size() / 8), all.end());
   o.max_cost = all[all.size() / 8];
-  const auto t = np::render::find_set_transitions({np::render::set_clip_features(a, fa, na), np::render::set_clip_features(b, fb, nb)}, o, 2);
+  const auto t = np::render::find_set_transitions(
+      {np::render::set_clip_features(a, fa, na), np::render::set_clip_features(b, fb, nb)}, o, 2);
   REQUIRE(!t.empty());
   for (int from = 0; from < 2; ++from) {
     const np::clip::Clip& src = from == 0 ? a : b;
@@ -135,7 +141,8 @@ TEST_CASE("set transitions: costs and choices agree with a brute-force reference
     const int sf = from == 0 ? fa : fb, sn = from == 0 ? na : nb, df = from == 0 ? fb : fa, dn = from == 0 ? nb : na;
     for (int k = 0; k < sn; ++k) {
       std::vector<std::pair<double, int>> costs;  // the reference: every target, cheapest first
-      for (int l = 0; l < dn; ++l) costs.emplace_back(reference_cost(src, sf, k, sn, dst, df, l, dn, o.velocity_weight_frames), l);
+      for (int l = 0; l < dn; ++l)
+        costs.emplace_back(reference_cost(src, sf, k, sn, dst, df, l, dn, o.velocity_weight_frames), l);
       std::sort(costs.begin(), costs.end());
       std::vector<std::pair<double, int>> kept;
       for (const auto& x : t) {
@@ -154,7 +161,8 @@ TEST_CASE("set transitions: costs and choices agree with a brute-force reference
 
 TEST_CASE("set transitions: the result does not depend on the thread count", "[set_transitions]") {
   std::vector<SetClipFeatures> f;
-  for (int period : {11, 13, 17, 19}) f.push_back(np::render::set_clip_features(np::test::make_stirred_clip(4, 6, 25, period), 0, 25));
+  for (int period : {11, 13, 17, 19})
+    f.push_back(np::render::set_clip_features(np::test::make_stirred_clip(4, 6, 25, period), 0, 25));
   SetTransitionOptions o;
   o.max_cost = 4.0;
   const auto one = np::render::find_set_transitions(f, o, 1);
@@ -162,7 +170,8 @@ TEST_CASE("set transitions: the result does not depend on the thread count", "[s
   CHECK(same_list(one, np::render::find_set_transitions(f, o, 3)));
   CHECK(same_list(one, np::render::find_set_transitions(f, o, 8)));
   for (std::size_t i = 1; i < one.size(); ++i) {
-    CHECK(std::tie(one[i - 1].from_clip, one[i - 1].from_frame, one[i - 1].cost, one[i - 1].to_clip, one[i - 1].to_frame) <=
+    CHECK(std::tie(one[i - 1].from_clip, one[i - 1].from_frame, one[i - 1].cost, one[i - 1].to_clip,
+                   one[i - 1].to_frame) <=
           std::tie(one[i].from_clip, one[i].from_frame, one[i].cost, one[i].to_clip, one[i].to_frame));
   }
 }

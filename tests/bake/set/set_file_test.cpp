@@ -89,36 +89,49 @@ TEST_CASE("set file: a good set loads with its scenes, motions and render ranges
 TEST_CASE("set file: an unknown key names file:line:column and the key it meant", "[set_file]") {
   SetDir d;
   CHECK(d.first("name: tiny\nclips:\n  - name: rest\n    scen: a.yaml\n    motion: {kind: rest}\n") ==
-        d.file() + ":3:5: error: clips[0].scene: required key is missing (fix: add 'scene:' with the clip's scene file, relative to the set file)");
+        d.file() +
+            ":3:5: error: clips[0].scene: required key is missing (fix: add 'scene:' with the clip's scene file, "
+            "relative to the set file)");
   CHECK(d.problems("name: tiny\nclips:\n  - name: rest\n    scen: a.yaml\n    motion: {kind: rest}\n").at(1) ==
         d.file() + ":4:5: error: clips[0].scen: unknown key (fix: did you mean 'scene'?)");
-  CHECK(d.first("name: tiny\nclip:\n  - {name: rest, scene: a.yaml, motion: {kind: rest}}\n").find(":1:1: error: clips: required key is missing") != std::string::npos);
-  CHECK(d.first("name: tiny\nclips:\n  - name: rest\n    scene: a.yaml\n    render: {frame_px: 64}\n    motion: {kind: rest}\n") ==
-        d.file() + ":5:14: error: clips[0].render.frame_px: unknown key (fix: known keys here: first_frame, frame_count, frame_size_px, png_compression, supersample)");
+  CHECK(d.first("name: tiny\nclip:\n  - {name: rest, scene: a.yaml, motion: {kind: rest}}\n")
+            .find(":1:1: error: clips: required key is missing") != std::string::npos);
+  CHECK(d.first("name: tiny\nclips:\n  - name: rest\n    scene: a.yaml\n    render: {frame_px: 64}\n    motion: {kind: "
+                "rest}\n") == d.file() +
+                                  ":5:14: error: clips[0].render.frame_px: unknown key (fix: known keys here: "
+                                  "first_frame, frame_count, frame_size_px, png_compression, supersample)");
 }
 
 TEST_CASE("set file: a bad motion kind or a key of another kind is an error at its place", "[set_file]") {
   SetDir d;
   const std::string head = "name: tiny\nclips:\n  - name: rest\n    scene: a.yaml\n";
   CHECK(d.first(head + "    motion: {kind: stir}\n") ==
-        d.file() + ":5:20: error: clips[0].motion.kind: unknown value 'stir' (fix: use one of: rest, swing, circle, jerk)");
+        d.file() +
+            ":5:20: error: clips[0].motion.kind: unknown value 'stir' (fix: use one of: rest, swing, circle, jerk)");
   CHECK(d.first(head + "    motion: {kind: rest, axis: x}\n") ==
-        d.file() + ":5:32: error: clips[0].motion.axis: does not apply to a rest motion (fix: remove it; a rest takes no other keys)");
+        d.file() +
+            ":5:32: error: clips[0].motion.axis: does not apply to a rest motion (fix: remove it; a rest takes no "
+            "other keys)");
   CHECK(d.first(head + "    motion: {kind: swing, frequency_hz: 1, amplitude_m: 0.03}\n") ==
-        d.file() + ":5:13: error: clips[0].motion.axis: required key is missing (fix: add 'axis: x' (left-right) or 'axis: y' (forward-back))");
+        d.file() +
+            ":5:13: error: clips[0].motion.axis: required key is missing (fix: add 'axis: x' (left-right) or 'axis: y' "
+            "(forward-back))");
   CHECK(d.first(head + "    motion: {kind: jerk, axis: x, amplitude_m: 0.03, frequency_hz: 2}\n") ==
-        d.file() + ":5:68: error: clips[0].motion.frequency_hz: does not apply to a jerk motion (fix: remove it; a jerk takes axis, amplitude_m)");
+        d.file() +
+            ":5:68: error: clips[0].motion.frequency_hz: does not apply to a jerk motion (fix: remove it; a jerk takes "
+            "axis, amplitude_m)");
   CHECK(d.first(head + "    motion: {kind: circle, sense: up, frequency_hz: 1, amplitude_m: 0.02}\n") ==
         d.file() + ":5:35: error: clips[0].motion.sense: unknown value 'up' (fix: use one of: ccw, cw)");
-  CHECK(d.first(head + "    motion: {kind: swing, axis: x, frequency_hz: 0, amplitude_m: 0.03}\n").find("clips[0].motion.frequency_hz: value 0 is out of range") != std::string::npos);
+  CHECK(d.first(head + "    motion: {kind: swing, axis: x, frequency_hz: 0, amplitude_m: 0.03}\n")
+            .find("clips[0].motion.frequency_hz: value 0 is out of range") != std::string::npos);
   CHECK(d.first(head).find(":3:5: error: clips[0].motion: required key is missing") != std::string::npos);
 }
 
 TEST_CASE("set file: a missing scene names the clip's scene key and where it looked", "[set_file]") {
   SetDir d;
   CHECK(d.first("name: tiny\nclips:\n  - name: rest\n    scene: nowhere.yaml\n    motion: {kind: rest}\n") ==
-        d.file() + ":4:12: error: clips[0].scene: scene file 'nowhere.yaml' does not exist (looked for " + (d.dir / "nowhere.yaml").string() +
-            ") (fix: give the scene's path relative to the set file)");
+        d.file() + ":4:12: error: clips[0].scene: scene file 'nowhere.yaml' does not exist (looked for " +
+            (d.dir / "nowhere.yaml").string() + ") (fix: give the scene's path relative to the set file)");
 }
 
 TEST_CASE("set file: a scene that does not load reports its own problems, then the clip", "[set_file]") {
@@ -127,7 +140,8 @@ TEST_CASE("set file: a scene that does not load reports its own problems, then t
   const auto p = d.problems("name: tiny\nclips:\n  - name: rest\n    scene: bad.yaml\n    motion: {kind: rest}\n");
   REQUIRE(p.size() == 2);
   CHECK(p[0].rfind((d.dir / "bad.yaml").string() + ":9:3: error: noodles.colour: unknown key", 0) == 0);
-  CHECK(p[1].rfind(d.file() + ":4:12: error: clips[0].scene: scene 'bad.yaml' does not load (1 problems above)", 0) == 0);
+  CHECK(p[1].rfind(d.file() + ":4:12: error: clips[0].scene: scene 'bad.yaml' does not load (1 problems above)", 0) ==
+        0);
 }
 
 TEST_CASE("set file: clips of different portions or frame rates are refused", "[set_file]") {
@@ -140,24 +154,36 @@ TEST_CASE("set file: clips of different portions or frame rates are refused", "[
   d.dir.write("fps.yaml", fps);
   const std::string head = "name: tiny\nclips:\n  - {name: rest, scene: a.yaml, motion: {kind: rest}}\n";
   CHECK(d.first(head + "  - {name: more, scene: five.yaml, motion: {kind: rest}}\n") ==
-        d.file() + ":4:25: error: clips[1].scene: scene 'five.yaml' has 5 noodles of 5 masses but clip 'rest' (a.yaml) has 4 noodles of 5 masses; "
-                   "the clips of a set must share one portion (fix: give every clip's scene the same noodles.count and noodles.masses_per_noodle)");
-  CHECK(d.first(head + "  - {name: fast, scene: fps.yaml, motion: {kind: rest}}\n").find("clips[1].scene: scene 'fps.yaml' records 30") != std::string::npos);
+        d.file() +
+            ":4:25: error: clips[1].scene: scene 'five.yaml' has 5 noodles of 5 masses but clip 'rest' (a.yaml) has 4 "
+            "noodles of 5 masses; "
+            "the clips of a set must share one portion (fix: give every clip's scene the same noodles.count and "
+            "noodles.masses_per_noodle)");
+  CHECK(d.first(head + "  - {name: fast, scene: fps.yaml, motion: {kind: rest}}\n")
+            .find("clips[1].scene: scene 'fps.yaml' records 30") != std::string::npos);
 }
 
 TEST_CASE("set file: an empty or comment-only file is an error naming the file", "[set_file]") {
   SetDir d;
-  const std::string msg = d.file() + ": error: the set file is empty (or only comments) (fix: write a set: 'name:' and 'clips:'; see docs/set-format.md)";
+  const std::string msg = d.file() +
+                          ": error: the set file is empty (or only comments) (fix: write a set: 'name:' and 'clips:'; "
+                          "see docs/set-format.md)";
   CHECK(d.first("") == msg);
   CHECK(d.first("# a set, some day\n\n# more\n") == msg);
 }
 
 TEST_CASE("set file: duplicate clip names, bad names and render ranges past the clip", "[set_file]") {
   SetDir d;
-  CHECK(d.first("name: tiny\nclips:\n  - {name: rest, scene: a.yaml, motion: {kind: rest}}\n  - {name: rest, scene: a.yaml, motion: {kind: rest}}\n") ==
-        d.file() + ":4:12: error: clips[1].name: clip name 'rest' is also clips[0]'s (fix: give each clip its own name)");
-  CHECK(d.first("name: tiny\nclips:\n  - {name: Rest Me, scene: a.yaml, motion: {kind: rest}}\n").find(":3:12: error: clips[0].name: 'Rest Me' is not a clip name") != std::string::npos);
-  CHECK(d.first("name: tiny\nclips:\n  - {name: r, scene: a.yaml, render: {first_frame: 20, frame_count: 10}, motion: {kind: rest}}\n") ==
-        d.file() + ":3:69: error: clips[0].render.frame_count: 10 frames from frame 20 run past the scene's 28 frames (fix: use at most 8)");
-  CHECK(d.first("name: tiny\nclips:\n  - {name: r, scene: a.yaml, render: {frame_size_px: 63}, motion: {kind: rest}}\n").find("clips[0].render.frame_size_px: frame size 63 px is odd") != std::string::npos);
+  CHECK(d.first("name: tiny\nclips:\n  - {name: rest, scene: a.yaml, motion: {kind: rest}}\n  - {name: rest, scene: "
+                "a.yaml, motion: {kind: rest}}\n") ==
+        d.file() +
+            ":4:12: error: clips[1].name: clip name 'rest' is also clips[0]'s (fix: give each clip its own name)");
+  CHECK(d.first("name: tiny\nclips:\n  - {name: Rest Me, scene: a.yaml, motion: {kind: rest}}\n")
+            .find(":3:12: error: clips[0].name: 'Rest Me' is not a clip name") != std::string::npos);
+  CHECK(d.first("name: tiny\nclips:\n  - {name: r, scene: a.yaml, render: {first_frame: 20, frame_count: 10}, motion: "
+                "{kind: rest}}\n") == d.file() +
+                                          ":3:69: error: clips[0].render.frame_count: 10 frames from frame 20 run past "
+                                          "the scene's 28 frames (fix: use at most 8)");
+  CHECK(d.first("name: tiny\nclips:\n  - {name: r, scene: a.yaml, render: {frame_size_px: 63}, motion: {kind: rest}}\n")
+            .find("clips[0].render.frame_size_px: frame size 63 px is odd") != std::string::npos);
 }
