@@ -18,7 +18,7 @@ namespace {
 constexpr int kRimSegments = 128;
 
 // Texture units of the food program.
-enum Unit : int { kColorUnit = 0, kHeightMapUnit, kDeepUnit, kSurfaceUnit, kOffsetsUnit, kLightUnit, kFadeColorUnit };
+enum Unit : int { kColorUnit = 0, kHeightMapUnit, kDeepUnit, kSurfaceUnit, kOffsetsUnit, kLightUnit, kFadeColorUnit, kFadeHeightUnit };
 
 void push_vertex(std::vector<float>& out, const Eigen::Vector3f& p, const Eigen::Vector3f& n) {
   out.insert(out.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
@@ -376,8 +376,8 @@ void Renderer::bind_atlas(const FrameView& frame) {
   bind_fade(frame);
 }
 
-// The clip fading out (issue 17): its two frames, sampled at the same floor point through its
-// own extent and C3 offset, mixed into the top layer with weight u_fade.
+// The clip fading out (issue 17): its two frames and relief, sampled at the same floor point
+// through its own extent and C3 offset, dissolved into the top layer by pile height.
 void Renderer::bind_fade(const FrameView& frame) {
   ShaderProgram& p = *food_shader_;
   const AtlasTexture* fading = frame.fade_clip >= 0 && frame.fade_weight > 0.0f ? atlas_of(frame.fade_clip) : nullptr;
@@ -398,9 +398,16 @@ void Renderer::bind_fade(const FrameView& frame) {
   p.set("u_fade_blend", static_cast<float>(f - f0));
   p.set("u_fade_scale", static_cast<float>(atlas->extent_m() / fading->extent_m()));
   p.set("u_fade_shift", Eigen::Vector2f(static_cast<float>(shift.x()), static_cast<float>(-shift.y())));
+  // The lift sweeps the whole height range of both piles (plus the dissolve's edge) over the fade.
+  const double span_m = std::max(atlas->height_unit_m(), fading->height_unit_m()) + 0.001;
+  p.set("u_fade_lift_m", static_cast<float>((1.0 - 2.0 * std::min(frame.fade_weight, 1.0f)) * span_m));
+  p.set("u_fade_height_unit_m", static_cast<float>(fading->height_unit_m()));
   glActiveTexture(GL_TEXTURE0 + kFadeColorUnit);
   glBindTexture(GL_TEXTURE_2D_ARRAY, fading->color());
+  glActiveTexture(GL_TEXTURE0 + kFadeHeightUnit);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, fading->height());
   p.set("u_fade_color", static_cast<int>(kFadeColorUnit));
+  p.set("u_fade_height", static_cast<int>(kFadeHeightUnit));
 }
 
 void Renderer::draw_pieces(const DrawContext& c) {

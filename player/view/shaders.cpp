@@ -100,6 +100,9 @@ uniform float u_fade_layer1;
 uniform float u_fade_blend;
 uniform float u_fade_scale;           // this clip's extent over the fading clip's
 uniform vec2 u_fade_shift;            // C3 offset difference, in the fading clip's texture units
+uniform sampler2DArray u_fade_height; // the fading clip's relief (R: pile height)
+uniform float u_fade_height_unit_m;
+uniform float u_fade_lift_m;          // how far the incoming clip's pile is raised against the fading one's
 uniform float u_height_unit_m;  // metres per normalised height
 uniform float u_extent;
 uniform float u_relief_m;       // deepest a gap between strands appears
@@ -139,17 +142,19 @@ vec2 relief_hit(vec2 st0, vec2 par) {
   return st0 + par * d;
 }
 
-// The top layer: the clock's two frames blended by its fraction; while clips switch by a fade,
-// mixed with the fading clip's frames by premultiplied alpha, so where one clip has a strand and
-// the other a gap the strand thins out in its own colour instead of turning dark.
+// The top layer: the clock's two frames blended by its fraction. While clips switch by a fade,
+// a dissolve by pile height instead of a see-through blend: each pixel shows the strand of the
+// clip that lies higher once the incoming pile is raised by u_fade_lift_m, which sweeps from
+// below the fading pile to above it, so the new strands rise through the old ones and no pixel
+// shows both piles at half strength (a doubled frame) or neither (a dark one).
 vec4 top_color(vec2 st) {
   vec4 c = mix(texture(u_color, vec3(st, u_layer0)), texture(u_color, vec3(st, u_layer1)), u_blend);
   if (u_fade <= 0.0) return c;
   vec2 sf = vec2(0.5) + (st - vec2(0.5)) * u_fade_scale + u_fade_shift;
   vec4 o = mix(texture(u_fade_color, vec3(sf, u_fade_layer0)), texture(u_fade_color, vec3(sf, u_fade_layer1)), u_fade_blend);
-  float a = mix(c.a, o.a, u_fade);
-  vec3 rgb = mix(c.rgb * c.a, o.rgb * o.a, u_fade);
-  return vec4(a > 0.0 ? rgb / a : c.rgb, a);
+  float hc = texture(u_height_map, vec3(st, u_layer0)).r * u_height_unit_m * c.a;  // a gap lies on the floor
+  float ho = texture(u_fade_height, vec3(sf, u_fade_layer0)).r * u_fade_height_unit_m * o.a;
+  return mix(o, c, smoothstep(-0.0004, 0.0004, hc + u_fade_lift_m - ho));
 }
 
 // The lower layer: the same frame turned about the pan's centre, seen deeper through the gaps.
