@@ -38,4 +38,10 @@ void fail_io(const std::string& file, const std::string& message, const std::str
   throw UserError(ExitCode::kIo, Diagnostic{file, 0, 0, "", message, fix});
 }
 
+UserError first_problem(const Diagnostics& diag, ExitCode code) {
+  Diagnostic first = diag.items().front();
+  if (diag.size() > 1) first.message += " (and " + std::to_string(diag.size() - 1) + " more problems)";
+  return UserError(code, first);
+}
+
 }  // namespace np

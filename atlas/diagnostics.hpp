@@ -58,6 +58,10 @@ class UserError : public std::runtime_error {
   ExitCode code_;
 };
 
+/// The first of `diag`'s problems as a UserError with `code`, its message saying how many more
+/// there were (readers report everything; a command ends on one line). `diag` must not be empty.
+UserError first_problem(const Diagnostics& diag, ExitCode code);
+
 /// Shorthand for a bad-input error (exit 2) about `file`.
 [[noreturn]] void fail_input(const std::string& file, const std::string& key, const std::string& message,
                              const std::string& fix);

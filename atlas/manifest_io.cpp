@@ -337,11 +337,7 @@ std::optional<Manifest> read_manifest(const fs::path& path, Diagnostics& diag) {
 Manifest load_manifest(const fs::path& dir) {
   Diagnostics diag;
   std::optional<Manifest> m = read_manifest(dir, diag);
-  if (!m) {
-    Diagnostic first = diag.items().front();
-    if (diag.size() > 1) first.message += " (and " + std::to_string(diag.size() - 1) + " more problems)";
-    throw UserError(ExitCode::kBadInput, first);
-  }
+  if (!m) throw first_problem(diag, ExitCode::kBadInput);
   return *std::move(m);
 }
 

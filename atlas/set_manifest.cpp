@@ -370,11 +370,7 @@ std::optional<SetManifest> read_set_manifest(const fs::path& path, Diagnostics& 
 SetManifest load_set_manifest(const fs::path& dir) {
   Diagnostics diag;
   std::optional<SetManifest> m = read_set_manifest(dir, diag);
-  if (!m) {
-    Diagnostic first = diag.items().front();
-    if (diag.size() > 1) first.message += " (and " + std::to_string(diag.size() - 1) + " more problems)";
-    throw UserError(ExitCode::kBadInput, first);
-  }
+  if (!m) throw first_problem(diag, ExitCode::kBadInput);
   return *std::move(m);
 }
 
