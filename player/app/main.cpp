@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
       "Exit codes: 0 ok, 1 runtime failure, 2 bad input, 3 I/O failure, 130 interrupted.",
       "player"};
   app.set_version_flag("--version", "player 0.1.0 (atlas format 1, trace format 1)");
-  app.add_option("--atlas", o.atlas, "Atlas directory (default: the config's, else the shipped data/atlas)");
+  app.add_option("--atlas", o.atlas, "Clip set (a directory with set.json) or atlas directory (default: the config's, else the shipped data/set, else data/atlas)");
   app.add_option("--config", o.config, "Kiosk/app settings, e.g. configs/kiosk.yaml (default: built-in)");
   app.add_option("--input", o.input, "Input: wiimote, controller, keyboard or replay:TRACE (default: the config's backends)")
       ->check([](const std::string& v) -> std::string {

@@ -12,7 +12,8 @@
 /// One frame:
 ///     F_b (B2) -> pan surface (B3 | B4) -> tool surface (B9) -> collapse surface (B7)
 ///     -> apply + volume conservation (B5) -> spills and particles (B6)
-///     -> texture sliding (B8) + noodle clock (C2-C4)
+///     -> the visitor's motion (recognition) -> the clip it asks for (switching, issue 17)
+///     -> texture sliding (B8) + noodle clock (C2-C4) on the playing clip
 ///
 /// Frames: the heightfield lives in the *pan frame*: z along the pan's axis, the floor is z = 0,
 /// the pan's axis is x = y = 0. World quantities (gravity, the pan's acceleration) are rotated into
