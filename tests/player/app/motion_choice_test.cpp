@@ -104,6 +104,11 @@ TEST_CASE("recognition: idle is rest", "[recognition]") {
   check_trace("idle", {MotionKind::kRest}, 0, 100.0);
 }
 
+TEST_CASE("recognition: a held tilt is rest (gravity is not the pan's motion)", "[recognition]") {
+  check_trace("tilt_left", {MotionKind::kRest}, 0, 100.0);
+  check_trace("tilt_right", {MotionKind::kRest}, 0, 100.0);
+}
+
 TEST_CASE("recognition: shake is a swing along x, on the fast clip", "[recognition]") {
   check_trace("shake", {MotionKind::kSwing, MotionAxis::kX}, 6, 5.3);
 }
