@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <string>
 
+#include "player/app/clip_set_loader.hpp"
 #include "player/app/frame_driver.hpp"
 #include "player/input/replay_source.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -53,9 +54,10 @@ struct Share {
   int fades = 0;
 };
 
-/// Replays `name` and judges the frames in [1 s, until_s).
-Share replay(const std::string& name, const food::Motion& expected, int expected_clip, double until_s, bool transitions = true) {
-  const food::Model model = food::compile_model(food::ModelConfig{}, motion_set(transitions));
+/// Replays `name` on `set` and judges the frames in [1 s, until_s).
+Share replay_on(const food::ClipSetSpec& set, const std::string& name, const food::Motion& expected, int expected_clip,
+                double until_s) {
+  const food::Model model = food::compile_model(food::ModelConfig{}, set);
   app::FrameDriver driver(model, input::MapperSettings{});
   input::ReplaySource source(input::read_trace(test::source_dir() / "data" / "traces" / (name + ".trace")));
   const double dt = source.trace().dt_s;
@@ -82,6 +84,10 @@ Share replay(const std::string& name, const food::Motion& expected, int expected
     s.chosen += st.clip == expected_clip;
   }
   return s;
+}
+
+Share replay(const std::string& name, const food::Motion& expected, int expected_clip, double until_s, bool transitions = true) {
+  return replay_on(motion_set(transitions), name, expected, expected_clip, until_s);
 }
 
 void check_trace(const std::string& name, const food::Motion& expected, int clip, double until_s) {
@@ -138,4 +144,32 @@ TEST_CASE("switching: without set transitions every switch is a fade", "[switchi
   CHECK(s.switches >= 1);
   CHECK(s.fades == s.switches);
   CHECK(static_cast<double>(s.chosen) / s.frames >= 0.9);
+}
+
+TEST_CASE("the shipped set data/set loads and each trace plays its clip", "[recognition]") {
+  const app::LoadedClipSet set = app::load_clip_set(test::source_dir() / "data" / "set");
+  REQUIRE(set.is_set);
+  const auto clip = [&](const std::string& name) {
+    for (std::size_t k = 0; k < set.clip_names.size(); ++k)
+      if (set.clip_names[k] == name) return static_cast<int>(k);
+    FAIL("no clip " << name);
+    return -1;
+  };
+  struct Case {
+    const char* trace;
+    const char* clip;
+    double until_s;
+  };
+  for (const Case& c : {Case{"idle", "rest", 100.0}, Case{"swing_x", "swing-x", 100.0}, Case{"shake", "swing-x", 5.3},
+                        Case{"swing_y", "swing-y", 100.0}, Case{"circle", "circle", 100.0}, Case{"stir", "circle", 6.3},
+                        Case{"toss", "toss", 100.0}}) {
+    const int k = clip(c.clip);
+    const Share s = replay_on(set.spec, c.trace, set.spec.clips[static_cast<std::size_t>(k)].motion, k, c.until_s);
+    const double cho = static_cast<double>(s.chosen) / s.frames;
+    std::printf("data/set %-8s -> %-8s %5.1f %% of %d frames on it (%d switches, %d by fade, dearest transition %.3f)\n",
+                c.trace, c.clip, 100.0 * cho, s.frames, s.switches, s.fades, s.max_cost);
+    INFO(c.trace << " on " << c.clip << ": " << cho);
+    CHECK(cho >= 0.9);
+    CHECK(s.max_cost <= food::SwitchConfig{}.max_cost);
+  }
 }
