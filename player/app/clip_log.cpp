@@ -11,7 +11,8 @@ ClipLog::ClipLog(std::vector<std::string> clip_names) : names_(std::move(clip_na
 }
 
 void ClipLog::add(const food::Stats& stats, double dt_s) {
-  if (stats.clip >= 0 && stats.clip < static_cast<int>(played_s_.size())) played_s_[static_cast<std::size_t>(stats.clip)] += dt_s;
+  if (stats.clip >= 0 && stats.clip < static_cast<int>(played_s_.size()))
+    played_s_[static_cast<std::size_t>(stats.clip)] += dt_s;
   if (stats.switched) switches_.push_back(stats.switch_event);
 }
 

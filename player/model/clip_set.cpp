@@ -68,7 +68,8 @@ void build_cross(Model& m, const std::vector<JumpSpec>& jumps) {
     for (const JumpSpec& j : jumps)
       if (j.from_clip == static_cast<int>(k) && usable(m, j)) ++counts[static_cast<std::size_t>(j.from_frame)];
     c.cross_offsets.assign(static_cast<std::size_t>(c.frame_count) + 1, base);
-    for (int f = 0; f < c.frame_count; ++f) c.cross_offsets[f + 1] = c.cross_offsets[f] + counts[static_cast<std::size_t>(f)];
+    for (int f = 0; f < c.frame_count; ++f)
+      c.cross_offsets[f + 1] = c.cross_offsets[f] + counts[static_cast<std::size_t>(f)];
     base = c.cross_offsets[static_cast<std::size_t>(c.frame_count)];
   }
   m.cross_transitions.assign(static_cast<std::size_t>(base), CrossTransition{});
@@ -76,9 +77,11 @@ void build_cross(Model& m, const std::vector<JumpSpec>& jumps) {
   for (std::size_t k = 0; k < m.clips.size(); ++k) {
     const ClipLoop& c = m.clips[k];
     fill.assign(c.cross_offsets.begin(), c.cross_offsets.end() - 1);
-    for (const JumpSpec& j : jumps)
-      if (j.from_clip == static_cast<int>(k) && usable(m, j))
-        m.cross_transitions[static_cast<std::size_t>(fill[static_cast<std::size_t>(j.from_frame)]++)] = {j.to_clip, j.to_frame, j.cost};
+    for (const JumpSpec& j : jumps) {
+      if (j.from_clip != static_cast<int>(k) || !usable(m, j)) continue;
+      const int slot = fill[static_cast<std::size_t>(j.from_frame)]++;
+      m.cross_transitions[static_cast<std::size_t>(slot)] = {j.to_clip, j.to_frame, j.cost};
+    }
     for (int f = 0; f < c.frame_count; ++f) {
       const auto b = m.cross_transitions.begin() + c.cross_offsets[f];
       const auto e = m.cross_transitions.begin() + c.cross_offsets[f + 1];

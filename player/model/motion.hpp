@@ -44,8 +44,8 @@ struct RecognitionConfig {
   double loud_accel_m_s2 = 3.0;        ///< |a_xy| above this is "loud" (burst segmentation), m/s^2
   double quiet_s = 0.25;               ///< a quiet stretch at least this long separates two loud segments, s
   double burst_max_s = 0.5;            ///< a loud segment at most this long, quiet on both sides, is a jerk, s
-  double jerk_crest = 2.2;             ///< ... when its peak |a_xy| is at least this many times the window's RMS |a_xy| (crest factor)
-  double jerk_hold_s = 2.5;            ///< a jerk stays recognised this long after its burst while nothing sustained follows, s
+  double jerk_crest = 2.2;             ///< ... and its peak |a_xy| is this many window RMS |a_xy| (crest factor)
+  double jerk_hold_s = 2.5;            ///< a jerk stays recognised this long after its burst unless sustained motion follows, s
   double spatula_min_turns = 0.25;     ///< net turns of the spatula about the pan axis in the window for a circle
   double spatula_active_share = 0.6;   ///< share of the window the spatula must be in the food
   double spatula_min_radius_m = 0.03;  ///< the spatula's angle counts only this far from the axis, m

@@ -177,7 +177,9 @@ bool spatula_circle(const RecognitionConfig& cfg, const RecognizerState& rs, con
   return true;
 }
 
-MotionAxis axis_of(const Eigen::Vector2d& dir) { return std::abs(dir.x()) >= std::abs(dir.y()) ? MotionAxis::kX : MotionAxis::kY; }
+MotionAxis axis_of(const Eigen::Vector2d& dir) {
+  return std::abs(dir.x()) >= std::abs(dir.y()) ? MotionAxis::kX : MotionAxis::kY;
+}
 
 /// A swing or circle of the pan itself, from the principal axes of its acceleration.
 Motion pan_motion(const RecognitionConfig& cfg, const RecognizerState& rs, const Window& w, const PanFeatures& p) {

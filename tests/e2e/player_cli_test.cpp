@@ -233,9 +233,8 @@ fs::path write_set(const fs::path& dir, bool transitions) {
   std::vector<np::atlas::SetTransition> t;
   for (int from = 0; transitions && from < 2; ++from)
     for (int f = 0; f < 12; f += 3) t.push_back({from, f, 1 - from, (f + 1) % 12, 0.25 + 0.01 * f});
-  return np::test::write_tiny_set(dir, {{"rest", rest, MotionDescriptor{}},
-                                        {"swing_x", swing, MotionDescriptor{MotionKind::kSwing, MotionAxis::kX, MotionSense::kNone, 1.5, 0.1}}},
-                                  t);
+  const MotionDescriptor swinging{MotionKind::kSwing, MotionAxis::kX, MotionSense::kNone, 1.5, 0.1};
+  return np::test::write_tiny_set(dir, {{"rest", rest, MotionDescriptor{}}, {"swing_x", swing, swinging}}, t);
 }
 
 int frame_of_switch(const std::string& out) {

@@ -45,7 +45,8 @@ std::filesystem::path write_tiny_atlas(const std::filesystem::path& dir, const T
         const cv::Point2d nrm(-dir.y, dir.x);
         const cv::Point2d a = cv::Point2d(c, c) + nrm * off - dir * (0.5 * spec.length * spec.frame_px);
         const cv::Point2d b = cv::Point2d(c, c) + nrm * off + dir * (0.5 * spec.length * spec.frame_px);
-        cv::line(color, origin + cv::Point(a), origin + cv::Point(b), cv::Scalar(spec.strand_bgr[0], spec.strand_bgr[1], spec.strand_bgr[2], 255), spec.strand_px, cv::LINE_8);
+        const cv::Scalar bgra(spec.strand_bgr[0], spec.strand_bgr[1], spec.strand_bgr[2], 255);
+        cv::line(color, origin + cv::Point(a), origin + cv::Point(b), bgra, spec.strand_px, cv::LINE_8);
       }
     }
     char name[64];
