@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
 
 namespace np::yaml {
 namespace {
@@ -25,11 +28,67 @@ const char* type_name(const YAML::Node& n) {
   }
 }
 
+// A problem the bounds pass found, at a place in the text.
+struct BoundsError {
+  YAML::Mark mark;
+  std::string message;
+  std::string fix;
+};
+
+// Walks the parser's events before any node is built: aliases are refused (a few nested ones
+// expand a 300-byte file into gigabytes when the tree is walked), and so is nesting deeper than
+// kMaxDepth (the parser and every reader recurse per level).
+class BoundsPass : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    throw BoundsError{mark, "YAML aliases (*name) are not allowed", "write the value out in full where it is used"};
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    enter(mark);
+  }
+  void OnSequenceEnd() override { --depth_; }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    enter(mark);
+  }
+  void OnMapEnd() override { --depth_; }
+
+ private:
+  void enter(const YAML::Mark& mark) {
+    if (++depth_ > kMaxDepth) {
+      throw BoundsError{mark, "nested more than " + std::to_string(kMaxDepth) + " levels deep",
+                        "flatten the file: no setting nests that deep"};
+    }
+  }
+  int depth_ = 0;
+};
+
+void check_bounds(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  BoundsPass pass;
+  parser.HandleNextDocument(pass);
+}
+
 std::optional<Document> parse(std::string text, const std::string& name, Diagnostics& diag) {
+  if (text.size() > kMaxBytes) {
+    diag.add({name, 0, 0, "", "the file is " + std::to_string(text.size()) + " bytes, more than the " +
+                                  std::to_string(kMaxBytes) + " a settings file may be",
+              "check the path: no scene, set or config is that long"});
+    return std::nullopt;
+  }
   try {
+    check_bounds(text);
     Document doc{name, std::move(text), {}};
     doc.root = YAML::Load(doc.text);
-    if (doc.root.IsNull()) doc.root = YAML::Node(YAML::NodeType::Map);
+    if (doc.root.IsNull()) {
+      diag.add({name, 0, 0, "", "the file is empty (or holds only comments)",
+                "check the path; the file needs its top-level keys, such as 'scene:'"});
+      return std::nullopt;
+    }
     if (!doc.root.IsMap()) {
       diag.add({name, doc.root.Mark().line + 1, doc.root.Mark().column + 1, "",
                 std::string("the top level is ") + type_name(doc.root) + ", not a mapping",
@@ -37,6 +96,9 @@ std::optional<Document> parse(std::string text, const std::string& name, Diagnos
       return std::nullopt;
     }
     return doc;
+  } catch (const BoundsError& e) {
+    diag.add({name, e.mark.line + 1, e.mark.column + 1, "", e.message, e.fix});
+    return std::nullopt;
   } catch (const YAML::ParserException& e) {
     diag.add({name, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg,
               "check indentation and quoting near this place"});
@@ -47,14 +109,21 @@ std::optional<Document> parse(std::string text, const std::string& name, Diagnos
 }  // namespace
 
 std::optional<Document> load_file(const std::string& path, Diagnostics& diag) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+    diag.add({path, 0, 0, "", "is not a regular file", "pass the path of a YAML file"});
+    return std::nullopt;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     diag.add({path, 0, 0, "", "cannot open the file", "check the path and its permissions"});
     return std::nullopt;
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse(ss.str(), path, diag);
+  // One byte past the limit is enough to know the file is too long (a FIFO never ends).
+  std::string text(kMaxBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return parse(std::move(text), path, diag);
 }
 
 std::optional<Document> load_string(const std::string& text, const std::string& name, Diagnostics& diag) {

@@ -26,8 +26,14 @@ struct Document {
   YAML::Node root;   ///< the parsed root node
 };
 
-/// Reads and parses `path`. On a missing file or a syntax error adds one diagnostic
-/// (with line:column for syntax errors) and returns nullopt.
+/// Bounds on every file read here (scenes, sets, kiosk configs): larger files, deeper nesting and
+/// any alias are errors, so a hostile file costs a bounded time and memory.
+inline constexpr std::size_t kMaxBytes = 1 << 20;  ///< 1 MiB; the largest shipped config is 6 kB
+inline constexpr int kMaxDepth = 64;               ///< mappings and lists inside each other
+
+/// Reads and parses `path`. On a missing file, one that is not a regular file, an empty or
+/// comment-only one, a syntax error or a bound exceeded (kMaxBytes, kMaxDepth, an alias) adds one
+/// diagnostic (with line:column where there is a place) and returns nullopt.
 std::optional<Document> load_file(const std::string& path, Diagnostics& diag);
 
 /// Parses `text` as if it were the file `name` (tests and inline scenes).

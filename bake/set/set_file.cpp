@@ -124,7 +124,7 @@ SetClipSpec read_clip(MapReader r, const fs::path& base) {
 
 std::optional<SetFile> parse_document(const yaml::Document& doc, Diagnostics& diag) {
   const std::size_t before = diag.size();
-  // yaml_strict reads an empty or comment-only file as an empty mapping.
+  // yaml_strict refuses an empty or comment-only file; an empty mapping ("{}") is refused here.
   if (!doc.root.IsDefined() || doc.root.IsNull() || (doc.root.IsMap() && doc.root.size() == 0)) {
     diag.add({doc.file, 0, 0, "", "the set file is empty (or only comments)",
               "write a set: 'name:' and 'clips:'; " + std::string(kDocs)});

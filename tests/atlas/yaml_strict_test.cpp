@@ -98,3 +98,66 @@ TEST_CASE("a key written twice is an error at the second copy", "[yaml]") {
   CHECK(l.diag.items()[0].line == 3);
   CHECK(l.diag.items()[0].message == "key written twice (first at line 1)");
 }
+
+namespace {
+
+// The nine-level "billion laughs": each level lists the previous one ten times.
+std::string alias_bomb() {
+  std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int k = 1; k < 9; ++k) {
+    const std::string p = "*a" + std::to_string(k - 1);
+    text += "a" + std::to_string(k) + ": &a" + std::to_string(k) + " [" + p;
+    for (int r = 1; r < 10; ++r) text += ", " + p;
+    text += "]\n";
+  }
+  return text;
+}
+
+std::string first_line(const np::Diagnostics& d) { return d.empty() ? std::string() : format(d.items().front()); }
+
+}  // namespace
+
+TEST_CASE("a YAML alias is refused at its place before any tree is walked", "[yaml][bounds]") {
+  Loaded l(alias_bomb());
+  CHECK_FALSE(l.doc);
+  REQUIRE(l.diag.size() == 1);
+  CHECK(first_line(l.diag).find("t.yaml:2:") == 0);  // the first alias, on line 2
+  CHECK(first_line(l.diag).find("aliases (*name) are not allowed") != std::string::npos);
+}
+
+TEST_CASE("nesting deeper than kMaxDepth is refused, block or flow", "[yaml][bounds]") {
+  std::string block;
+  for (int k = 0; k < 20000; ++k) block += std::string(static_cast<std::size_t>(k % 40), ' ') + "k:\n";
+  // A block mapping 20,000 deep does not fit 1 MiB; this one nests 40 deep, then restarts.
+  Loaded ok(block.substr(0, 40 * 60));
+  CHECK(ok.diag.empty());
+  std::string deep;
+  for (int k = 0; k < 70; ++k) deep += std::string(static_cast<std::size_t>(k), ' ') + "k" + std::to_string(k) + ":\n";
+  Loaded l(deep + std::string(70, ' ') + "v: 1\n");
+  REQUIRE(l.diag.size() == 1);
+  CHECK(first_line(l.diag).find("nested more than 64 levels deep") != std::string::npos);
+  Loaded flow("a: " + std::string(100000, '[') + std::string(100000, ']') + "\n");
+  REQUIRE(flow.diag.size() == 1);
+  CHECK(first_line(flow.diag).find("t.yaml:1:") == 0);
+  CHECK(first_line(flow.diag).find("nested more than 64") != std::string::npos);
+}
+
+TEST_CASE("an empty or comment-only file is an error naming it", "[yaml][bounds]") {
+  for (const char* text : {"", "# only a comment\n\n", "---\n"}) {
+    Loaded l(text);
+    CHECK_FALSE(l.doc);
+    REQUIRE(l.diag.size() == 1);
+    CHECK(first_line(l.diag).find("t.yaml: ") == 0);
+    CHECK(first_line(l.diag).find("empty (or holds only comments)") != std::string::npos);
+  }
+}
+
+TEST_CASE("a file over 1 MiB, or not a regular file, is refused without reading it all", "[yaml][bounds]") {
+  Loaded big("a: 1\n" + std::string(np::yaml::kMaxBytes, '#'));
+  REQUIRE(big.diag.size() == 1);
+  CHECK(first_line(big.diag).find("more than the 1048576 a settings file may be") != std::string::npos);
+  np::Diagnostics diag;
+  CHECK_FALSE(np::yaml::load_file("/dev/zero", diag));
+  REQUIRE(diag.size() == 1);
+  CHECK(first_line(diag) == "/dev/zero: error: is not a regular file (fix: pass the path of a YAML file)");
+}

@@ -45,8 +45,17 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
 
 }  // namespace
 
-TEST_CASE("an empty scene takes every documented default") {
-  Loaded l = load("");
+TEST_CASE("an empty or comment-only scene file is an error naming the file") {
+  for (const char* text : {"", "# a scene, some day\n"}) {
+    const Loaded l = load(text);
+    REQUIRE_FALSE(l.scene.has_value());
+    REQUIRE(l.diag.size() == 1);
+    CHECK(l.diag.items().front().message == "the file is empty (or holds only comments)");
+  }
+}
+
+TEST_CASE("a scene of one empty section takes every documented default") {
+  Loaded l = load("scene: {}\n");
   REQUIRE(l.diag.empty());
   REQUIRE(l.scene.has_value());
   const np::sim::ModelSpec& m = l.scene->model;

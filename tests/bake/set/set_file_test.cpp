@@ -168,8 +168,11 @@ TEST_CASE("set file: an empty or comment-only file is an error naming the file",
   const std::string msg = d.file() +
                           ": error: the set file is empty (or only comments) (fix: write a set: 'name:' and 'clips:'; "
                           "see docs/set-format.md)";
-  CHECK(d.first("") == msg);
-  CHECK(d.first("# a set, some day\n\n# more\n") == msg);
+  CHECK(d.first("{}\n") == msg);
+  const std::string empty = d.file() + ": error: the file is empty (or holds only comments) (fix: check the path; the "
+                                       "file needs its top-level keys, such as 'scene:')";
+  CHECK(d.first("") == empty);
+  CHECK(d.first("# a set, some day\n\n# more\n") == empty);
 }
 
 TEST_CASE("set file: duplicate clip names, bad names and render ranges past the clip", "[set_file]") {
