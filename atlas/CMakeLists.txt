@@ -2,6 +2,7 @@
 # validation) and the contract plumbing both CLIs need: diagnostics, exit codes, strict YAML,
 # progress output, interrupts, staged (atomic) outputs.
 add_library(np_atlas
+  bounded_file.cpp
   diagnostics.cpp
   interrupt.cpp
   json_reader.cpp

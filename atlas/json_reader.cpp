@@ -1,8 +1,40 @@
 #include "atlas/json_reader.hpp"
 
+#include <vector>
+
+#include "atlas/bounded_file.hpp"
+#include "atlas/manifest_io.hpp"
+
 using nlohmann::json;
 
 namespace np::atlas {
+
+std::optional<json> parse_json(const std::string& text, const std::string& file, const std::string& fix,
+                               Diagnostics& diag) {
+  // The parser callback sees each key before its value, so the key an overflowing number belongs
+  // to is known when the lexer throws on it; keys[d] is the last key read at depth d.
+  std::vector<std::string> keys;
+  const json::parser_callback_t track = [&keys](int depth, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::key) {
+      keys.resize(static_cast<std::size_t>(depth));
+      keys.push_back(parsed.get<std::string>());
+    }
+    return true;
+  };
+  try {
+    return json::parse(text, track);
+  } catch (const json::parse_error& e) {
+    int line = 0;
+    int column = 0;
+    line_column_of(text, e.byte > 0 ? e.byte - 1 : 0, line, column);
+    diag.add(Diagnostic{file, line, column, "", "not valid JSON", fix});
+  } catch (const json::out_of_range&) {
+    std::string key;
+    for (const std::string& k : keys) key += (key.empty() ? "" : ".") + echo(k);
+    diag.add(Diagnostic{file, 0, 0, key, "a number is outside the range of a double", fix});
+  }
+  return std::nullopt;
+}
 
 JsonReader::JsonReader(const json& j, std::string path, const std::string& file, Diagnostics& diag,
                        std::string missing_fix)

@@ -4,6 +4,7 @@
 /// key path ("clips[2].motion.kind"). Shared by the atlas and set manifest readers so that both
 /// word their errors alike.
 
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -11,6 +12,12 @@
 #include "atlas/diagnostics.hpp"
 
 namespace np::atlas {
+
+/// Parses `text`, the content of `file`. A syntax error (with line:column) or a number no double
+/// holds (`1e400`, naming the key it is the value of) adds one diagnostic with `fix` and returns
+/// nullopt, so the JSON library's own messages never reach the user.
+std::optional<nlohmann::json> parse_json(const std::string& text, const std::string& file, const std::string& fix,
+                                         Diagnostics& diag);
 
 class JsonReader {
  public:

@@ -5,6 +5,7 @@
 /// both the bake (writer) and the player (reader) use.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -16,6 +17,12 @@ inline constexpr int kFormatVersion = 1;
 inline constexpr int kMaxPagePx = 4096;  ///< pages are at most this many pixels on a side
 inline constexpr int kMaxFrames = 1'000'000;  ///< readers reject manifests claiming more frames
 inline constexpr int kMaxPages = 4096;        ///< readers reject manifests listing more pages
+/// Readers reject an atlas.json larger than this before parsing it (parsing costs up to ~16x the
+/// file in memory); bake render writes about 170 bytes a frame, so 64 MiB holds ~390,000 frames.
+inline constexpr std::size_t kMaxManifestBytes = std::size_t{64} << 20;
+/// Readers reject a loop.transitions list longer than this many entries per frame (bake render
+/// keeps 2 per frame).
+inline constexpr int kMaxTransitionsPerFrame = 16;
 inline constexpr const char* kManifestFile = "atlas.json";  ///< the manifest's name in the atlas directory
 
 /// One page: a grid of cols x rows frames, frames first_frame .. first_frame + cols*rows - 1

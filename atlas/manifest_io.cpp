@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <system_error>
 
+#include "atlas/bounded_file.hpp"
 #include "atlas/json_reader.hpp"
 
 namespace fs = std::filesystem;
@@ -71,6 +71,14 @@ void read_loop(const json* loop, const std::string& file, Manifest& m, Diagnosti
     r.report("transitions", "expected an array of [from, to, cost]", "");
     return;
   }
+  // Bounded before reading, so a huge list costs no second copy (frame_count is read first).
+  const auto max_transitions = static_cast<std::size_t>(kMaxTransitionsPerFrame) * static_cast<std::size_t>(m.frame_count);
+  if (arr->size() > max_transitions) {
+    r.report("transitions", std::to_string(arr->size()) + " transitions exceed the limit of " +
+                                std::to_string(kMaxTransitionsPerFrame) + " per frame", "rebake the atlas with 'bake render'");
+    return;
+  }
+  m.transitions.reserve(arr->size());
   for (std::size_t i = 0; i < arr->size(); ++i) {
     const json& e = (*arr)[i];
     if (!e.is_array() || e.size() != 3 || !e[0].is_number_integer() || !e[1].is_number_integer() ||
@@ -91,7 +99,7 @@ void read_loop(const json* loop, const std::string& file, Manifest& m, Diagnosti
 
 void check_name(const std::string& name, const std::string& key, const std::string& file, Diagnostics& diag) {
   if (!is_safe_file_name(name)) {
-    diag.add(Diagnostic{file, 0, 0, key, "page file '" + name + "' is not a plain file name inside the atlas directory",
+    diag.add(Diagnostic{file, 0, 0, key, "page file '" + echo(name) + "' is not a plain file name inside the atlas directory",
                         "page files must be names like 'color-000.png', without '/' or '..'"});
   }
 }
@@ -174,7 +182,7 @@ Manifest from_json(const json& j, const std::string& file, Diagnostics& diag) {
   if (!j.is_object()) return m;
   m.format = root.string("format");
   if (m.format != kFormat) {
-    root.report("format", "'" + m.format + "' is not a noodlepan atlas (expected '" + kFormat + "')",
+    root.report("format", "'" + echo(m.format) + "' is not a noodlepan atlas (expected '" + kFormat + "')",
                 "point at a directory written by 'bake render'");
     return m;
   }
@@ -269,7 +277,10 @@ void validate(const Manifest& m, const std::string& file, Diagnostics& diag) {
       break;
     }
   }
-  if (m.loop_mode != "pingpong") bad("loop.mode", "'" + m.loop_mode + "' is not a known loop mode (expected 'pingpong')");
+  if (m.loop_mode != "pingpong") bad("loop.mode", "'" + echo(m.loop_mode) + "' is not a known loop mode (expected 'pingpong')");
+  if (m.transitions.size() > static_cast<std::size_t>(kMaxTransitionsPerFrame) * static_cast<std::size_t>(m.frame_count)) {
+    bad("loop.transitions", "more than " + std::to_string(kMaxTransitionsPerFrame) + " transitions per frame");
+  }
   for (std::size_t i = 0; i < m.transitions.size(); ++i) {
     const Transition& t = m.transitions[i];
     if (t.from < 0 || t.from >= m.frame_count || t.to < 0 || t.to >= m.frame_count || !std::isfinite(t.cost) ||
@@ -307,27 +318,13 @@ std::optional<Manifest> read_manifest(const fs::path& path, Diagnostics& diag) {
                         "pass the directory 'bake render -o' wrote"});
     return std::nullopt;
   }
-  std::ifstream in(file_path, std::ios::binary);
-  if (!in) {
-    diag.add(Diagnostic{file, 0, 0, "", "cannot read the manifest (missing or unreadable)",
-                        "pass a directory written by 'bake render', which ends with atlas.json"});
-    return std::nullopt;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    int line = 0;
-    int column = 0;
-    line_column_of(text, e.byte > 0 ? e.byte - 1 : 0, line, column);
-    diag.add(Diagnostic{file, line, column, "", "not valid JSON", "rebake the atlas with 'bake render'"});
-    return std::nullopt;
-  }
+  const std::optional<std::string> text =
+      read_bounded(file_path, kMaxManifestBytes, "the manifest", "pass a directory written by 'bake render', which ends with atlas.json", diag);
+  if (!text) return std::nullopt;
+  const std::optional<json> j = parse_json(*text, file, "rebake the atlas with 'bake render'", diag);
+  if (!j) return std::nullopt;
   const std::size_t before = diag.size();
-  Manifest m = from_json(j, file, diag);
+  Manifest m = from_json(*j, file, diag);
   if (diag.size() != before) return std::nullopt;
   validate_files(m, dir, file, diag);
   if (diag.size() != before) return std::nullopt;

@@ -3,11 +3,11 @@
 #include <array>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <system_error>
 #include <tuple>
 #include <unordered_set>
 
+#include "atlas/bounded_file.hpp"
 #include "atlas/json_reader.hpp"
 #include "atlas/manifest.hpp"
 #include "atlas/manifest_io.hpp"
@@ -61,7 +61,7 @@ E read_enum(JsonReader& r, const std::string& key, const std::array<std::pair<E,
   if (v == nullptr) return table[0].first;
   const std::string s = v->is_string() ? v->get<std::string>() : v->dump();
   const std::optional<E> e = value_of(table, s);
-  if (!e) r.report(key, "'" + s + "' is not one of " + choices(table), "use one of " + choices(table));
+  if (!e) r.report(key, "'" + echo(s) + "' is not one of " + choices(table), "use one of " + choices(table));
   return e.value_or(table[0].first);
 }
 
@@ -152,11 +152,11 @@ void check_clip(const SetClip& c, const std::string& key, const std::string& fil
     diag.add(Diagnostic{file, 0, 0, key + "." + k, msg, fix});
   };
   if (!is_valid_set_name(c.name))
-    bad("name", "'" + c.name + "' is not a clip name", "use 1 to 64 characters of a-z, 0-9, '_' and '-'");
+    bad("name", "'" + echo(c.name) + "' is not a clip name", "use 1 to 64 characters of a-z, 0-9, '_' and '-'");
   if (!is_safe_relative_path(c.atlas))
-    bad("atlas", "'" + c.atlas + "' is not a relative path inside the set directory");
+    bad("atlas", "'" + echo(c.atlas) + "' is not a relative path inside the set directory");
   if (!c.clip.empty() && !is_safe_relative_path(c.clip)) {
-    bad("clip", "'" + c.clip + "' is not a relative path inside the set directory");
+    bad("clip", "'" + echo(c.clip) + "' is not a relative path inside the set directory");
   }
   if (c.frame_count < 1 || c.frame_count > kMaxFrames) {
     bad("frame_count", std::to_string(c.frame_count) + " is outside 1.." + std::to_string(kMaxFrames));
@@ -194,13 +194,6 @@ void check_transitions(const SetManifest& m, const std::string& file, Diagnostic
   }
 }
 
-std::string read_text(const fs::path& path, bool& ok) {
-  std::ifstream in(path, std::ios::binary);
-  ok = static_cast<bool>(in);
-  std::ostringstream ss;
-  if (ok) ss << in.rdbuf();
-  return ss.str();
-}
 
 }  // namespace
 
@@ -275,7 +268,7 @@ SetManifest set_from_json(const json& j, const std::string& file, Diagnostics& d
   if (!j.is_object()) return m;
   m.format = root.string("format");
   if (m.format != kSetFormat) {
-    root.report("format", "'" + m.format + "' is not a noodlepan set (expected '" + kSetFormat + "')",
+    root.report("format", "'" + echo(m.format) + "' is not a noodlepan set (expected '" + kSetFormat + "')",
                 "point at a directory written by 'bake set'");
     return m;
   }
@@ -309,7 +302,7 @@ void validate_set_manifest(const SetManifest& m, const std::string& file, Diagno
   if (m.format != kSetFormat) bad("format", "expected '" + std::string(kSetFormat) + "'");
   if (m.version != kSetFormatVersion) bad("version", "expected " + std::to_string(kSetFormatVersion));
   if (!is_valid_set_name(m.name))
-    bad("name", "'" + m.name + "' is not a set name (1 to 64 characters of a-z, 0-9, '_', '-')");
+    bad("name", "'" + echo(m.name) + "' is not a set name (1 to 64 characters of a-z, 0-9, '_', '-')");
   if (m.clips.empty() || m.clips.size() > static_cast<std::size_t>(kMaxSetClips)) {
     bad("clips", std::to_string(m.clips.size()) + " clips is outside 1.." + std::to_string(kMaxSetClips));
     return;
@@ -318,7 +311,7 @@ void validate_set_manifest(const SetManifest& m, const std::string& file, Diagno
   for (std::size_t i = 0; i < m.clips.size(); ++i) {
     const std::string key = "clips[" + std::to_string(i) + "]";
     check_clip(m.clips[i], key, file, diag);
-    if (!names.insert(m.clips[i].name).second) bad(key + ".name", "'" + m.clips[i].name + "' names two clips");
+    if (!names.insert(m.clips[i].name).second) bad(key + ".name", "'" + echo(m.clips[i].name) + "' names two clips");
   }
   if (m.transitions.size() > static_cast<std::size_t>(kMaxSetTransitions)) {
     bad("transitions", std::to_string(m.transitions.size()) + " transitions exceed the limit of " +
@@ -338,25 +331,13 @@ std::optional<SetManifest> read_set_manifest(const fs::path& path, Diagnostics& 
                         "pass the directory 'bake set -o' wrote"});
     return std::nullopt;
   }
-  bool ok = false;
-  const std::string text = read_text(file_path, ok);
-  if (!ok) {
-    diag.add(Diagnostic{file, 0, 0, "", "cannot read the set manifest (missing or unreadable)",
-                        "pass a directory written by 'bake set', which ends with set.json"});
-    return std::nullopt;
-  }
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    int line = 0;
-    int column = 0;
-    line_column_of(text, e.byte > 0 ? e.byte - 1 : 0, line, column);
-    diag.add(Diagnostic{file, line, column, "", "not valid JSON", kRebakeFix});
-    return std::nullopt;
-  }
+  const std::optional<std::string> text =
+      read_bounded(file_path, kMaxSetManifestBytes, "the set manifest", "pass a directory written by 'bake set', which ends with set.json", diag);
+  if (!text) return std::nullopt;
+  const std::optional<json> j = parse_json(*text, file, kRebakeFix, diag);
+  if (!j) return std::nullopt;
   const std::size_t before = diag.size();
-  SetManifest m = set_from_json(j, file, diag);
+  SetManifest m = set_from_json(*j, file, diag);
   for (std::size_t i = 0; diag.size() == before && i < m.clips.size(); ++i) {
     if (!fs::is_regular_file(dir / m.clips[i].atlas / kManifestFile, ec)) {
       diag.add(Diagnostic{file, 0, 0, "clips[" + std::to_string(i) + "].atlas",

@@ -17,6 +17,7 @@
 /// in-clip transition cost of docs/atlas-format.md measured across two clips of one portion
 /// (same strands), positions taken in the pan's frame.
 
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -34,6 +35,9 @@ inline constexpr int kSetFormatVersion = 1;
 inline constexpr const char* kSetManifestFile = "set.json";
 inline constexpr int kMaxSetClips = 64;                   ///< readers reject sets with more clips
 inline constexpr int kMaxSetTransitions = 1'000'000;      ///< readers reject longer transition lists
+/// Readers reject a larger set.json before parsing it: bake set writes about 60 bytes a
+/// transition, so 80 MiB holds kMaxSetTransitions of them.
+inline constexpr std::size_t kMaxSetManifestBytes = std::size_t{80} << 20;
 
 /// What the visitor does that a clip shows.
 enum class MotionKind { kRest, kSwing, kCircle, kJerk };

@@ -2,8 +2,10 @@
 
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
+#include "atlas/bounded_file.hpp"
 #include "atlas/diagnostics.hpp"
 #include "atlas/staged_path.hpp"
 
@@ -48,7 +50,7 @@ class LineParser {
     double v = 0.0;
     const auto r = std::from_chars(t.text.data(), t.text.data() + t.text.size(), v);
     if (r.ec != std::errc() || r.ptr != t.text.data() + t.text.size() || !std::isfinite(v)) {
-      fail(t, std::string("expected a number for ") + what + ", got '" + std::string(t.text) + "'",
+      fail(t, std::string("expected a number for ") + what + ", got '" + echo(t.text) + "'",
            "write a plain decimal number");
     }
     return v;
@@ -95,18 +97,18 @@ Trace parse_trace(const std::string& text, const std::string& file) {
     if (tok.size() < 2) p.fail(tok[0], "missing event kind after the timestamp", "see docs/player.md for the kinds");
     const auto kind = event_kind_from_string(tok[1].text);
     if (!kind) {
-      p.fail(tok[1], "unknown event kind '" + std::string(tok[1].text) + "'",
+      p.fail(tok[1], "unknown event kind '" + echo(tok[1].text) + "'",
              "use wii_accel, wii_gyro, pad_accel, pad_gyro, button, pointer, stick, connected or disconnected");
     }
     e.kind = *kind;
     const auto want = [&](std::size_t n, const char* usage) {
-      if (tok.size() != n + 2) p.fail(tok[1], std::string("'") + std::string(tok[1].text) + "' takes " + usage, "fix the line's values");
+      if (tok.size() != n + 2) p.fail(tok[1], "'" + echo(tok[1].text) + "' takes " + usage, "fix the line's values");
     };
     switch (e.kind) {
       case EventKind::kButton: {
         want(2, "a button and down|up");
         const auto b = button_from_string(tok[2].text);
-        if (!b) p.fail(tok[2], "unknown button '" + std::string(tok[2].text) + "'",
+        if (!b) p.fail(tok[2], "unknown button '" + echo(tok[2].text) + "'",
                        "use tilt_left, tilt_right, tilt_away, tilt_near, shake, spatula, reset or quit");
         if (tok[3].text != "down" && tok[3].text != "up") p.fail(tok[3], "expected 'down' or 'up'", "write down or up");
         e.code = static_cast<int>(*b);
@@ -117,7 +119,7 @@ Trace parse_trace(const std::string& text, const std::string& file) {
       case EventKind::kDisconnected: {
         want(1, "a source");
         const auto s = source_from_string(tok[2].text);
-        if (!s) p.fail(tok[2], "unknown source '" + std::string(tok[2].text) + "'", "use wiimote, controller or keyboard");
+        if (!s) p.fail(tok[2], "unknown source '" + echo(tok[2].text) + "'", "use wiimote, controller or keyboard");
         e.code = static_cast<int>(*s);
         break;
       }
@@ -136,14 +138,11 @@ Trace parse_trace(const std::string& text, const std::string& file) {
 }
 
 Trace read_trace(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw UserError(ExitCode::kBadInput, Diagnostic{path.string(), 0, 0, "", "cannot open the trace file",
-                                                    "check the path after replay: (data/traces/ has examples)"});
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_trace(text.str(), path.string());
+  Diagnostics diag;
+  const std::optional<std::string> text =
+      read_bounded(path, kMaxTraceBytes, "the trace file", "check the path after replay: (data/traces/ has examples)", diag);
+  if (!text) throw first_problem(diag, ExitCode::kBadInput);
+  return parse_trace(*text, path.string());
 }
 
 std::string format_event(const InputEvent& e) {

@@ -16,6 +16,7 @@
 ///     1.0 disconnected wiimote   # connected|disconnected wiimote|controller|keyboard
 /// Timestamps must not decrease.
 
+#include <cstddef>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -27,6 +28,9 @@ namespace np::input {
 
 inline constexpr const char* kTraceFormat = "noodlepan-trace";
 inline constexpr int kTraceVersion = 1;
+/// read_trace rejects a larger file before parsing it: a recording takes about 8 kB a second,
+/// so 64 MiB is over two hours of input.
+inline constexpr std::size_t kMaxTraceBytes = std::size_t{64} << 20;
 
 /// A trace in memory.
 struct Trace {
@@ -40,7 +44,8 @@ struct Trace {
 /// Parses trace text; `file` names it in diagnostics. Throws np::UserError (exit 2) with
 /// file:line:column and a fix for the first malformed line.
 Trace parse_trace(const std::string& text, const std::string& file);
-/// Reads and parses a trace file (missing or unreadable file: np::UserError, exit 2).
+/// Reads and parses a trace file (missing, unreadable, not a regular file or larger than
+/// kMaxTraceBytes: np::UserError, exit 2).
 Trace read_trace(const std::filesystem::path& path);
 /// The text form of one event (one line, no newline). Numbers use the shortest form that reads
 /// back to the same double, so write -> parse round-trips exactly.

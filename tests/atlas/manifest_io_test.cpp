@@ -191,3 +191,82 @@ TEST_CASE("write_manifest refuses an invalid manifest", "[manifest]") {
   CHECK_THROWS_AS(np::atlas::write_manifest(m, dir.path()), np::UserError);
   CHECK_FALSE(fs::exists(dir / "atlas.json"));
 }
+
+TEST_CASE("atlas.json is read only when it is a regular file within the size cap", "[manifest][bounds]") {
+  np::test::TempDir dir("manifest-bounds");
+  // A directory, or a link to an endless device, is refused without reading a byte.
+  fs::create_directory(dir / "atlas.json");
+  np::Diagnostics not_file;
+  CHECK_FALSE(np::atlas::read_manifest(dir.path(), not_file).has_value());
+  REQUIRE(not_file.size() == 1);
+  CHECK(not_file.items()[0].message.find("not a regular file") != std::string::npos);
+  fs::remove(dir / "atlas.json");
+  fs::create_symlink("/dev/zero", dir / "atlas.json");
+  np::Diagnostics device;
+  CHECK_FALSE(np::atlas::read_manifest(dir.path(), device).has_value());
+  REQUIRE(device.size() == 1);
+  CHECK(device.items()[0].message.find("not a regular file") != std::string::npos);
+  fs::remove(dir / "atlas.json");
+  // A sparse file one byte over the cap is refused by size, not parsed.
+  std::ofstream(dir / "atlas.json") << "{";
+  fs::resize_file(dir / "atlas.json", np::atlas::kMaxManifestBytes + 1);
+  np::Diagnostics large;
+  CHECK_FALSE(np::atlas::read_manifest(dir.path(), large).has_value());
+  REQUIRE(large.size() == 1);
+  CHECK(large.items()[0].message.find("larger than") != std::string::npos);
+  CHECK(large.items()[0].file == (dir / "atlas.json").string());
+}
+
+TEST_CASE("a number out of double range names atlas.json and its key", "[manifest][bounds]") {
+  np::test::TempDir dir("manifest-range");
+  nlohmann::json j = np::atlas::to_json(sample_manifest());
+  std::string text = j.dump();
+  const std::string fps = "\"fps\":28.0";
+  REQUIRE(text.find(fps) != std::string::npos);
+  text.replace(text.find(fps), fps.size(), "\"fps\":1e400");
+  dir.write("atlas.json", text);
+  np::Diagnostics diag;
+  CHECK_FALSE(np::atlas::read_manifest(dir.path(), diag).has_value());
+  REQUIRE(diag.size() == 1);
+  CHECK(diag.items()[0].file == (dir / "atlas.json").string());
+  CHECK(diag.items()[0].key == "fps");
+  CHECK(diag.items()[0].message.find("range of a double") != std::string::npos);
+  // Nested keys are named with their path.
+  text = j.dump();
+  const std::string extent = "\"extent_m\":0.325";
+  REQUIRE(text.find(extent) != std::string::npos);
+  text.replace(text.find(extent), extent.size(), "\"extent_m\":-1e999");
+  dir.write("atlas.json", text);
+  np::Diagnostics nested;
+  CHECK_FALSE(np::atlas::read_manifest(dir.path(), nested).has_value());
+  REQUIRE(nested.size() == 1);
+  CHECK(nested.items()[0].key == "frame.extent_m");
+}
+
+TEST_CASE("loop.transitions is bounded per frame", "[manifest][bounds]") {
+  Manifest m = sample_manifest();
+  m.transitions.assign(static_cast<std::size_t>(np::atlas::kMaxTransitionsPerFrame) * 10 + 1, {1, 7, 0.25});
+  np::Diagnostics diag;
+  np::atlas::from_json(np::atlas::to_json(m), "atlas.json", diag);
+  REQUIRE(diag.size() == 1);
+  CHECK(diag.items()[0].key == "loop.transitions");
+  CHECK(mentions(problems(m), "loop.transitions"));
+  m.transitions.resize(static_cast<std::size_t>(np::atlas::kMaxTransitionsPerFrame) * 10);
+  CHECK(problems(m).empty());
+}
+
+TEST_CASE("an error line quotes at most 40 characters of a huge token", "[manifest][bounds]") {
+  Manifest m = sample_manifest();
+  m.loop_mode = std::string(1 << 20, 'x');
+  nlohmann::json j = np::atlas::to_json(m);
+  np::Diagnostics diag;
+  np::atlas::from_json(j, "atlas.json", diag);
+  REQUIRE(diag.size() == 1);
+  CHECK(np::format(diag.items()[0]).size() < 200);
+  CHECK(np::format(diag.items()[0]).find(std::string(37, 'x') + "...") != std::string::npos);
+  j["format"] = std::string(1 << 20, 'y');
+  np::Diagnostics foreign;
+  np::atlas::from_json(j, "atlas.json", foreign);
+  REQUIRE(foreign.size() == 1);
+  CHECK(np::format(foreign.items()[0]).size() < 300);
+}

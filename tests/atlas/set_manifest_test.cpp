@@ -217,3 +217,25 @@ TEST_CASE("an invalid set manifest is never written", "[set_manifest]") {
   CHECK_THROWS_AS(np::atlas::write_set_manifest(m, dir.path()), np::UserError);
   CHECK_FALSE(fs::exists(dir / "set.json"));
 }
+
+TEST_CASE("set.json is bounded: regular files only, doubles in range", "[set_manifest][bounds]") {
+  np::test::TempDir dir("set-manifest-bounds");
+  fs::create_symlink("/dev/zero", dir / "set.json");
+  np::Diagnostics device;
+  CHECK_FALSE(np::atlas::read_set_manifest(dir.path(), device));
+  REQUIRE(device.size() == 1);
+  CHECK(device.items()[0].message.find("not a regular file") != std::string::npos);
+  fs::remove(dir / "set.json");
+  std::ofstream(dir / "set.json") << "{";
+  fs::resize_file(dir / "set.json", np::atlas::kMaxSetManifestBytes + 1);
+  np::Diagnostics large;
+  CHECK_FALSE(np::atlas::read_set_manifest(dir.path(), large));
+  REQUIRE(large.size() == 1);
+  CHECK(large.items()[0].message.find("larger than") != std::string::npos);
+  dir.write("set.json", R"({"format": "noodlepan-set", "version": 1e400})");
+  np::Diagnostics range;
+  CHECK_FALSE(np::atlas::read_set_manifest(dir.path(), range));
+  REQUIRE(range.size() == 1);
+  CHECK(range.items()[0].key == "version");
+  CHECK(np::format(range.items()[0]).find("set.json: error: version:") != std::string::npos);
+}

@@ -111,3 +111,22 @@ TEST_CASE("the shipped traces parse", "[input][trace]") {
     CHECK(t.duration_s() > 1.0);
   }
 }
+
+TEST_CASE("a trace file is bounded and its error lines stay short", "[input][trace][bounds]") {
+  np::test::TempDir dir("trace-bounds");
+  std::filesystem::create_symlink("/dev/zero", dir / "zero.trace");
+  try {
+    read_trace(dir / "zero.trace");
+    FAIL("a device was read as a trace");
+  } catch (const np::UserError& e) {
+    CHECK(e.code() == np::ExitCode::kBadInput);
+    CHECK(std::string(e.what()).find("not a regular file") != std::string::npos);
+  }
+  { std::ofstream(dir / "big.trace") << "noodlepan-trace 1\n"; }
+  std::filesystem::resize_file(dir / "big.trace", kMaxTraceBytes + 1);
+  CHECK_THROWS_WITH(read_trace(dir / "big.trace"), Catch::Contains("larger than"));
+  const std::string huge(1 << 20, '9');
+  const std::string line = error_of("noodlepan-trace 1\n0.5 wii_accel 0 x" + huge + " 100\n");
+  CHECK(line.size() < 300);
+  CHECK(error_of("noodlepan-trace 1\n0.5 " + huge + "\n").size() < 300);
+}
