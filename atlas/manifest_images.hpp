@@ -35,9 +35,18 @@ struct LoadedAtlas {
   std::vector<LayerImages> pages;
 };
 
-/// Reads the manifest (`read_manifest`) and decodes every page, checking each page image's size
-/// (cols * frame width by rows * frame height), channel count and bit depth against the
-/// manifest. Throws `np::UserError` (exit 2) with a one-line message on any problem.
+/// The most bytes all pages of one atlas may decode to (9 bytes a pixel: RGBA8 + RGB8 + 16-bit
+/// height), about seven pages of 4096 x 4096 px: checked from the manifest before any decoding.
+inline constexpr std::uint64_t kMaxDecodedBytes = std::uint64_t{1} << 30;
+
+/// Bytes the pages of `m` decode to (what kMaxDecodedBytes bounds).
+std::uint64_t decoded_bytes(const Manifest& m);
+
+/// Reads the manifest (`read_manifest`), checks the decoded size of all pages against
+/// kMaxDecodedBytes, then every page's PNG header (signature, size, bit depth and colour type
+/// against the manifest, read from the IHDR chunk without decoding), and only then decodes the
+/// pages. Throws `np::UserError` with a one-line message on any problem: exit 2 for a bad atlas,
+/// exit 3 for a page that exists but cannot be read. Neither OpenCV nor libpng prints anything.
 LoadedAtlas load_atlas(const std::filesystem::path& dir);
 
 /// Copies frame `frame` out of its page (0 <= frame < frame_count).
