@@ -57,7 +57,7 @@ Session set_up_session(const PlayerOptions& o) {
   }
   s.frames = o.frames;
   if (s.frames == 0 && o.headless && s.replay) {
-    s.frames = static_cast<long>(std::ceil(s.replay->trace().duration_s() / s.dt_s)) + 1;
+    s.frames = s.replay->trace().replay_frames();
   }
   if (!o.out.empty() && !o.headless) {
     throw UserError(ExitCode::kBadInput, Diagnostic{"", 0, 0, "--out", "--out writes rendered frames only when headless", "add --headless"});

@@ -71,6 +71,7 @@ Trace parse_trace(const std::string& text, const std::string& file) {
   int line_no = 0;
   bool seen_header = false;
   double last_t = -INFINITY;
+  int last_event_line = 0;
   while (std::getline(in, raw)) {
     ++line_no;
     const auto tok = tokens_of(raw);
@@ -87,13 +88,17 @@ Trace parse_trace(const std::string& text, const std::string& file) {
     if (tok[0].text == "dt_s") {
       if (tok.size() != 2) p.fail(tok[0], "'dt_s' takes one number", "write e.g. 'dt_s 0.0166667'");
       trace.dt_s = p.number(tok[1], "dt_s");
-      if (!(trace.dt_s > 0.0 && trace.dt_s <= 1.0)) p.fail(tok[1], "dt_s must be in (0, 1] s", "use 1/fps, e.g. 0.0166667");
+      if (!(trace.dt_s >= kMinTraceDtS && trace.dt_s <= 1.0)) {
+        p.fail(tok[1], "dt_s must be in [0.0001, 1] s", "use 1/fps, e.g. 0.0166667");
+      }
       continue;
     }
     InputEvent e;
     e.t_s = p.number(tok[0], "the timestamp");
+    if (e.t_s < 0.0) p.fail(tok[0], "timestamp is negative", "timestamps count seconds from the trace's start");
     if (e.t_s < last_t) p.fail(tok[0], "timestamp goes backwards", "sort the lines by time");
     last_t = e.t_s;
+    last_event_line = line_no;
     if (tok.size() < 2) p.fail(tok[0], "missing event kind after the timestamp", "see docs/player.md for the kinds");
     const auto kind = event_kind_from_string(tok[1].text);
     if (!kind) {
@@ -134,8 +139,17 @@ Trace parse_trace(const std::string& text, const std::string& file) {
     throw UserError(ExitCode::kBadInput, Diagnostic{file, 1, 1, "", "empty trace (no 'noodlepan-trace 1' header)",
                                                     "record one with 'player --record FILE'"});
   }
+  // Compared as doubles, before any cast: t = 1e300 or dt_s = 1e-300 must not overflow a long.
+  if (trace.duration_s() / trace.dt_s > static_cast<double>(kMaxReplayFrames)) {
+    throw UserError(ExitCode::kBadInput,
+                    Diagnostic{file, last_event_line, 1, "", "the last event at " + echo(number(trace.duration_s())) +
+                                                                 " s is beyond the " + std::to_string(kMaxReplayFrames) + " frames a replay may run",
+                               "cut the trace, or record it again with 'player --record FILE'"});
+  }
   return trace;
 }
+
+long Trace::replay_frames() const { return static_cast<long>(std::ceil(duration_s() / dt_s)) + 1; }
 
 Trace read_trace(const std::filesystem::path& path) {
   Diagnostics diag;

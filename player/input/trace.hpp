@@ -28,6 +28,12 @@ namespace np::input {
 
 inline constexpr const char* kTraceFormat = "noodlepan-trace";
 inline constexpr int kTraceVersion = 1;
+/// The longest replay a trace may ask for, in frames of its dt_s (the --frames maximum, 46 hours
+/// at 60 fps): parse_trace rejects a trace whose last event lies later, so its frame count is
+/// always a small integer.
+inline constexpr long kMaxReplayFrames = 10'000'000;
+/// The shortest replay frame interval, s (10 kHz, far above any input device's rate).
+inline constexpr double kMinTraceDtS = 1e-4;
 /// read_trace rejects a larger file before parsing it: a recording takes about 8 kB a second,
 /// so 64 MiB is over two hours of input.
 inline constexpr std::size_t kMaxTraceBytes = std::size_t{64} << 20;
@@ -39,10 +45,14 @@ struct Trace {
   std::vector<InputEvent> events;  ///< in timestamp order
   /// Timestamp of the last event (0 for an empty trace).
   double duration_s() const { return events.empty() ? 0.0 : events.back().t_s; }
+  /// Frames a headless replay runs: every event's frame plus one, ceil(duration / dt) + 1,
+  /// at most kMaxReplayFrames + 1 for a trace parse_trace accepted.
+  long replay_frames() const;
 };
 
 /// Parses trace text; `file` names it in diagnostics. Throws np::UserError (exit 2) with
-/// file:line:column and a fix for the first malformed line.
+/// file:line:column and a fix for the first malformed line, including a dt_s outside
+/// [kMinTraceDtS, 1] s, a negative timestamp and a last event beyond kMaxReplayFrames frames.
 Trace parse_trace(const std::string& text, const std::string& file);
 /// Reads and parses a trace file (missing, unreadable, not a regular file or larger than
 /// kMaxTraceBytes: np::UserError, exit 2).

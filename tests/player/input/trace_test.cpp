@@ -130,3 +130,20 @@ TEST_CASE("a trace file is bounded and its error lines stay short", "[input][tra
   CHECK(line.size() < 300);
   CHECK(error_of("noodlepan-trace 1\n0.5 " + huge + "\n").size() < 300);
 }
+
+TEST_CASE("a trace cannot ask for an endless or overflowing replay", "[input][trace][bounds]") {
+  // Before: t = 1e9 s set about 6e10 frames; 1e300 or dt_s 1e-300 overflowed the frame count's
+  // cast (undefined behaviour; the player wrote 0 frames and exited 0).
+  const std::string late = error_of("noodlepan-trace 1\ndt_s 0.0166666666666666664\n0 button shake down\n1e9 button shake up\n");
+  CHECK(late.rfind("t.trace:4:1: error:", 0) == 0);
+  CHECK(late.find("10000000 frames") != std::string::npos);
+  CHECK(error_of("noodlepan-trace 1\n1e300 button shake up\n").rfind("t.trace:2:1: error:", 0) == 0);
+  CHECK(error_of("noodlepan-trace 1\ndt_s 1e-300\n1 button shake up\n").rfind("t.trace:2:6: error: dt_s must be", 0) == 0);
+  CHECK(error_of("noodlepan-trace 1\n-1e300 button shake up\n").rfind("t.trace:2:1: error: timestamp is negative", 0) == 0);
+  // Within the bound the frame count is exact: the last event's frame plus one.
+  const Trace ok = parse_trace("noodlepan-trace 1\ndt_s 0.01\n0 button shake down\n2.5 button shake up\n", "ok.trace");
+  CHECK(ok.replay_frames() == 251);
+  const double last_s = 0.01 * static_cast<double>(kMaxReplayFrames);
+  const Trace longest = parse_trace("noodlepan-trace 1\ndt_s 0.01\n" + std::to_string(last_s) + " button shake up\n", "l.trace");
+  CHECK(longest.replay_frames() <= kMaxReplayFrames + 1);
+}
