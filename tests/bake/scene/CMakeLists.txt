@@ -2,4 +2,5 @@ np_add_test(np_scene_tests
   SOURCES
     scene_test.cpp
     source_map_test.cpp
-  LIBS np_scene)
+    golden_hash_test.cpp
+  LIBS np_scene np_sim)
