@@ -44,6 +44,13 @@ std::string describe(std::span<const VideoCodec> codecs);
 int open_video_writer(cv::VideoWriter& writer, const std::filesystem::path& file, std::span<const VideoCodec> codecs,
                       double fps, int width_px, int height_px);
 
+/// Why the finished video `file` is not a complete video, or "" when it looks complete. It must be
+/// a non-empty regular file, and an ISO base media file (.mp4, .mov, .m4v, .partial.mp4 ...) must
+/// hold a `moov` box among top-level boxes that tile the file exactly: FFmpeg writes that index
+/// last, so a full disk loses it first, while OpenCV's writer reports no error at all. Reads
+/// only the box headers (no ffprobe needed).
+std::string video_file_problem(const std::filesystem::path& file);
+
 /// The one line that says a video fell back: "warning: this OpenCV cannot encode H.264 (avc1);
 /// wrote MPEG-4 Part 2 (mp4v) to FILE instead". `failed` are the codecs that did not open, in the
 /// order tried; `wrote` is "wrote" or "writing", as the caller's tense needs.

@@ -101,6 +101,12 @@ PreviewResult write_preview(const atlas::LoadedAtlas& a, const fs::path& video, 
       failed.push_back(choice.codec);
       continue;
     }
+    // Frames went in but the file is not whole: the disk filled up, and the next codec would too.
+    const std::string problem = video_file_problem(staged.temp());
+    if (!problem.empty()) {
+      fail_io(choice.path.string(), "the preview video written " + problem + ", so it was not kept (disk full?)",
+              "free space or drop --preview, then run again");
+    }
     staged.commit();
     result.video = choice.path;
     result.codec = choice.codec.fourcc;
@@ -131,7 +137,14 @@ PreviewResult write_preview(const atlas::LoadedAtlas& a, const fs::path& video, 
   } catch (const cv::Exception&) {
     ok = false;
   }
-  if (!ok) fail_io(result.contact_sheet.string(), "cannot write the contact sheet", "check free space and permissions");
+  if (!ok) {
+    // The preview and its sheet are one output: neither half a sheet nor a video without one may
+    // look finished after a failed run.
+    std::error_code ec;
+    fs::remove(result.contact_sheet, ec);
+    if (!result.video.empty()) fs::remove(result.video, ec);
+    fail_io(result.contact_sheet.string(), "cannot write the contact sheet", "check free space and permissions");
+  }
   return result;
 }
 

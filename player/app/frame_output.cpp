@@ -19,19 +19,45 @@ bool FrameOutput::names_video(const std::filesystem::path& path) {
   return ext == ".mp4" || ext == ".avi" || ext == ".mkv";
 }
 
+namespace {
+
+/// `--out DIR` is replaced whole when the run ends, so it may only hold a previous run's frames
+/// (`--out .` must never replace the working directory).
+void require_replaceable_dir(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (!std::filesystem::exists(dir, ec)) return;
+  if (!std::filesystem::is_directory(dir, ec)) {
+    fail_input(dir.string(), "--out", "exists and is not a directory", "choose a new directory or a .mp4/.avi file");
+  }
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("frame_", 0) != 0 || e.path().extension() != ".png") {
+      fail_input(dir.string(), "--out", "holds files other than frame_*.png, and --out DIR is replaced whole",
+                 "choose a new or empty directory");
+    }
+  }
+}
+
+/// The absolute path without a trailing '/', so the staging name is a sibling of the output.
+std::filesystem::path normalised(const std::filesystem::path& p) {
+  std::filesystem::path n = std::filesystem::absolute(p).lexically_normal();
+  return n.has_filename() ? n : n.parent_path();
+}
+
+}  // namespace
+
 FrameOutput::FrameOutput(std::filesystem::path path, int width_px, int height_px, double fps)
     : path_(std::move(path)), width_(width_px), height_(height_px) {
+  const std::filesystem::path target = normalised(path_);
   if (names_video(path_)) {
-    require_writable_parent(path_);
+    require_writable_parent(target);
     // Keep the extension last so OpenCV picks the right container for the staging file.
-    temp_ = StagedPath::staging_path_for(path_, ".partial" + path_.extension().string());
+    staged_ = std::make_unique<StagedPath>(target, ".partial" + path_.extension().string());
     const std::span<const VideoCodec> codecs = video_codecs_for(path_);
     video_ = std::make_unique<cv::VideoWriter>();
-    const int chosen = open_video_writer(*video_, temp_, codecs, fps, width_px, height_px);
+    const int chosen = open_video_writer(*video_, staged_->temp(), codecs, fps, width_px, height_px);
     if (chosen < 0) {
       video_.reset();
-      std::error_code ec;
-      std::filesystem::remove(temp_, ec);
       fail_io(path_.string(), "cannot open a video writer for this file (tried " + describe(codecs) + ")",
               "write PNGs instead (--out DIR) or choose .mp4/.avi in a writable directory");
     }
@@ -40,19 +66,19 @@ FrameOutput::FrameOutput(std::filesystem::path path, int width_px, int height_px
     if (used > 0) notice_ = video_fallback_notice(codecs.first(used), codecs[used], path_, "writing");
     return;
   }
+  require_replaceable_dir(target);
   std::error_code ec;
-  std::filesystem::create_directories(path_, ec);
-  if (ec || !std::filesystem::is_directory(path_)) {
+  std::filesystem::create_directories(target.parent_path(), ec);
+  staged_ = std::make_unique<StagedPath>(target);
+  staged_->discard();  // a staging directory a killed run left behind
+  std::filesystem::create_directory(staged_->temp(), ec);
+  if (ec || !std::filesystem::is_directory(staged_->temp())) {
     fail_io(path_.string(), "cannot create the output directory", "choose a writable path for --out");
   }
 }
 
 FrameOutput::~FrameOutput() {
-  if (video_ != nullptr && !finished_) {
-    video_->release();
-    std::error_code ec;
-    std::filesystem::remove(temp_, ec);
-  }
+  if (video_ != nullptr && !finished_) video_->release();  // before staged_ removes the file
 }
 
 void FrameOutput::write(const std::vector<std::uint8_t>& rgba) {
@@ -64,24 +90,28 @@ void FrameOutput::write(const std::vector<std::uint8_t>& rgba) {
   } else {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%05d.png", frames_);
-    const std::filesystem::path file = path_ / name;
     bool ok = false;
     try {
-      ok = cv::imwrite(file.string(), bgr);
+      ok = cv::imwrite((staged_->temp() / name).string(), bgr);
     } catch (const cv::Exception&) {
       ok = false;
     }
-    if (!ok) fail_io(file.string(), "cannot write the PNG (disk full?)", "free space or choose another --out");
+    if (!ok) fail_io((path_ / name).string(), "cannot write the PNG (disk full?)", "free space or choose another --out");
   }
   ++frames_;
 }
 
 void FrameOutput::finish() {
-  if (video_ == nullptr || finished_) return;
-  video_->release();
-  std::error_code ec;
-  std::filesystem::rename(temp_, path_, ec);
-  if (ec) fail_io(path_.string(), "cannot move the finished video into place: " + ec.message(), "check the directory's permissions");
+  if (finished_) return;
+  if (video_ != nullptr) {
+    video_->release();
+    const std::string problem = video_file_problem(staged_->temp());
+    if (!problem.empty()) {
+      fail_io(path_.string(), "the video written " + problem + ", so it was not kept (disk full?)",
+              "free space or choose another --out, then run again");
+    }
+  }
+  staged_->commit();
   finished_ = true;
 }
 

@@ -72,3 +72,27 @@ TEST_CASE("when no codec opens the writer stays closed and no file is left", "[a
   // Nor for a directory that does not exist.
   CHECK(np::open_video_writer(w, dir / "missing" / "a.mp4", np::video_codecs_for(file), 25.0, 32, 32) == -1);
 }
+
+TEST_CASE("video_file_problem tells a complete video from a truncated or empty one", "[atlas][video][bounds]") {
+  np::test::TempDir dir("video-check");
+  const fs::path file = dir / "a.mp4";
+  cv::VideoWriter w;
+  REQUIRE(np::open_video_writer(w, file, np::video_codecs_for(file), 30.0, 64, 48) == 0);
+  write_frames(w, 12, 64, 48);
+  CHECK(np::video_file_problem(file).empty());
+  // A full disk cuts the file before the index FFmpeg writes last.
+  const auto size = fs::file_size(file);
+  fs::copy_file(file, dir / "cut.mp4");
+  fs::resize_file(dir / "cut.mp4", size / 2);
+  CHECK_THAT(np::video_file_problem(dir / "cut.mp4"), Catch::Contains("truncated"));
+  fs::resize_file(dir / "cut.mp4", 40);  // ftyp and a bit: no moov at all
+  CHECK_FALSE(np::video_file_problem(dir / "cut.mp4").empty());
+  fs::resize_file(dir / "cut.mp4", 0);
+  CHECK(np::video_file_problem(dir / "cut.mp4") == "is empty");
+  CHECK(np::video_file_problem(dir / "missing.mp4") == "was not written");
+  // Other containers need only be non-empty.
+  cv::VideoWriter avi;
+  REQUIRE(np::open_video_writer(avi, dir / "a.avi", np::video_codecs_for(dir / "a.avi"), 30.0, 64, 48) == 0);
+  write_frames(avi, 3, 64, 48);
+  CHECK(np::video_file_problem(dir / "a.avi").empty());
+}

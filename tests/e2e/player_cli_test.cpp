@@ -11,6 +11,7 @@
 
 #include "tests/player/app/tiny_atlas.hpp"
 #include "tests/support/run_command.hpp"
+#include "tests/support/small_disk.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/support/video_probe.hpp"
 
@@ -323,4 +324,54 @@ TEST_CASE("a bad set is exit 2 with one line naming set.json and the key", "[e2e
   CHECK(missing.exit_code == 2);
   CHECK(line_count(missing.err) == 1);
   CHECK(missing.err.find("clips[1].atlas") != std::string::npos);
+}
+
+TEST_CASE("out FILE.mp4 onto a full disk is exit 3 and leaves no video", "[e2e][player][disk]") {
+  np::test::TempDir dir("player-full-video");
+  const fs::path atlas = np::test::write_tiny_atlas(dir / "atlas");
+  const np::test::SmallDisk disk(dir / "disk", 16 * 1024);
+  if (!disk.mounted()) {
+    WARN("cannot mount a tmpfs here; the full-disk test is skipped");
+    return;
+  }
+  // Before: OpenCV reported nothing, and a video with no moov box was renamed into place, exit 0.
+  const auto r = play(atlas, "replay:" + trace("tilt_left"), 48, disk / "tilt.mp4");
+  INFO(r.err);
+  CHECK(r.exit_code == 3);
+  CHECK(r.err.find((disk / "tilt.mp4").string() + ": error:") != std::string::npos);
+  CHECK_FALSE(fs::exists(disk / "tilt.mp4"));
+  CHECK(disk.entries() == 0);  // no staging file either
+}
+
+TEST_CASE("out DIR is staged: a full disk is exit 3 and leaves no frames", "[e2e][player][disk]") {
+  np::test::TempDir dir("player-full-png");
+  const fs::path atlas = np::test::write_tiny_atlas(dir / "atlas");
+  const np::test::SmallDisk disk(dir / "disk", 64 * 1024);
+  if (!disk.mounted()) {
+    WARN("cannot mount a tmpfs here; the full-disk test is skipped");
+    return;
+  }
+  // Before: the frames that fitted stayed in DIR, looking like a finished short run.
+  const auto r = play(atlas, "replay:" + trace("tilt_left"), 48, disk / "frames");
+  INFO(r.err);
+  CHECK(r.exit_code == 3);
+  CHECK(r.err.find((disk / "frames").string()) != std::string::npos);
+  CHECK_FALSE(fs::exists(disk / "frames"));
+  CHECK(disk.entries() == 0);
+}
+
+TEST_CASE("out DIR appears only when the run is complete and never replaces other files", "[e2e][player]") {
+  np::test::TempDir dir("player-staged-png");
+  const fs::path atlas = np::test::write_tiny_atlas(dir / "atlas");
+  REQUIRE(play(atlas, "replay:" + trace("idle"), 3, dir / "frames").exit_code == 0);
+  CHECK(fs::exists(dir / "frames" / "frame_00002.png"));
+  CHECK_FALSE(fs::exists(dir / ".frames.partial"));
+  // A second run replaces a previous run's frames whole.
+  REQUIRE(play(atlas, "replay:" + trace("idle"), 2, dir / "frames").exit_code == 0);
+  CHECK_FALSE(fs::exists(dir / "frames" / "frame_00002.png"));
+  // A directory holding anything else is refused: --out . must not replace the working directory.
+  const auto r = play(atlas, "replay:" + trace("idle"), 2, dir.path());
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("holds files other than frame_*.png") != std::string::npos);
+  CHECK(fs::exists(dir / "atlas"));
 }

@@ -13,6 +13,7 @@
 #include "bake/clip/clip_io.hpp"
 #include "tests/bake/render/clip_fixtures.hpp"
 #include "tests/support/run_command.hpp"
+#include "tests/support/small_disk.hpp"
 #include "tests/support/scenes.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/support/video_probe.hpp"
@@ -226,4 +227,24 @@ TEST_CASE("bake run simulates, renders and previews into one directory", "[e2e][
   CHECK(fs::exists(dir / "out" / "preview-contact-sheet.png"));
   const auto bad = run_command({bake(), "run", (dir / "missing.yaml").string(), "-o", (dir / "out2").string()});
   CHECK(bad.exit_code == 2);
+}
+
+TEST_CASE("bake render --preview onto a full disk is exit 3 and leaves no preview", "[e2e][render][disk]") {
+  np::test::TempDir dir("render-full-preview");
+  const fs::path clip = write_small_clip(dir);
+  const np::test::SmallDisk disk(dir / "disk", 8 * 1024);
+  if (!disk.mounted()) {
+    WARN("cannot mount a tmpfs here; the full-disk test is skipped");
+    return;
+  }
+  // Before: exit 3 from the contact sheet, but the preview (truncated when the disk filled during
+  // the video) stayed under its final name. Either way nothing may be left now.
+  const auto r = run_command({bake(), "render", clip.string(), "-o", (dir / "atlas").string(), "--preview",
+                              (disk / "preview.mp4").string(), "--progress", "none"});
+  INFO(r.err);
+  CHECK(r.exit_code == 3);
+  CHECK(r.err.find((disk / "preview").string()) != std::string::npos);
+  CHECK_FALSE(fs::exists(disk / "preview.mp4"));
+  CHECK_FALSE(fs::exists(disk / "preview.avi"));
+  CHECK_FALSE(fs::exists(disk / "preview-contact-sheet.png"));
 }
