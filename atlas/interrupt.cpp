@@ -2,6 +2,9 @@
 
 #include <atomic>
 #include <csignal>
+#include <string>
+
+#include "atlas/diagnostics.hpp"
 
 namespace np {
 namespace {
@@ -21,6 +24,10 @@ void install_interrupt_handlers() {
 }
 
 bool interrupt_requested() { return g_flag != 0; }
+void throw_if_interrupted(const char* doing) {
+  if (g_flag != 0) throw UserError(ExitCode::kInterrupted, std::string("interrupted while ") + doing);
+}
+
 void request_interrupt() { g_flag = 1; }
 void clear_interrupt() { g_flag = 0; }
 

@@ -10,6 +10,9 @@ namespace np {
 void install_interrupt_handlers();
 /// True once SIGINT or SIGTERM arrived (or `request_interrupt` was called).
 bool interrupt_requested();
+/// Throws np::UserError (exit 130) "interrupted while `doing`" once the flag is set: the check a
+/// phase with nothing to save (parsing, loading) makes between its steps.
+void throw_if_interrupted(const char* doing);
 /// Sets the flag by hand (tests; a kill after N steps).
 void request_interrupt();
 /// Clears the flag (tests).

@@ -15,6 +15,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "atlas/diagnostics.hpp"
+#include "atlas/interrupt.hpp"
 
 namespace fs = std::filesystem;
 
@@ -144,6 +145,7 @@ LoadedAtlas load_atlas(const fs::path& dir_or_file) {
   }
   a.pages.reserve(a.manifest.pages.size());
   for (const Page& p : a.manifest.pages) {
+    throw_if_interrupted("loading an atlas");  // a page decodes in well under a second
     const PageSize size = page_size(a.manifest, p);
     LayerImages page;
     page.width_px = size.width_px;

@@ -3,6 +3,7 @@
 #include <SDL.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -43,7 +44,10 @@ struct SdlGuard {
 // Every clip's atlas goes to the GPU once, at start-up (a GL limit is exit 2 naming the atlas).
 std::vector<std::unique_ptr<view::AtlasTexture>> upload_clips(const Session& s, bool quiet) {
   std::vector<std::unique_ptr<view::AtlasTexture>> out;
-  for (const atlas::LoadedAtlas& a : s.clips.atlases) out.push_back(std::make_unique<view::AtlasTexture>(a));
+  for (const atlas::LoadedAtlas& a : s.clips.atlases) {
+    throw_if_interrupted("uploading the atlases");
+    out.push_back(std::make_unique<view::AtlasTexture>(a));
+  }
   if (!quiet && s.clips.is_set) {
     std::cerr << "player: set '" << s.clips.name << "': " << s.clips.atlases.size() << " clips, "
               << s.model.cross_transitions.size() << " transitions within switching.max_cost\n";
@@ -51,10 +55,25 @@ std::vector<std::unique_ptr<view::AtlasTexture>> upload_clips(const Session& s, 
   return out;
 }
 
+/// Where there is no display SDL falls back to its 'offscreen' (or 'dummy') video driver, and a
+/// kiosk would run unseen with exit 0: only a user who named that driver in SDL_VIDEODRIVER gets it.
+void require_display() {
+  const char* current = SDL_GetCurrentVideoDriver();
+  const std::string driver = current != nullptr ? current : "";
+  const char* asked = std::getenv("SDL_VIDEODRIVER");
+  if ((driver == "offscreen" || driver == "dummy") && (asked == nullptr || driver != asked)) {
+    throw UserError(ExitCode::kRuntime, "error: there is no display to open a window on (SDL found only its '" +
+                                            driver + "' video driver) (fix: run with --headless, or set DISPLAY)");
+  }
+}
+
 }  // namespace
 
 int run_player(const PlayerOptions& options) {
+  // From the start: loading a large set takes seconds, and SIGTERM then must still be exit 130.
+  install_interrupt_handlers();
   Session s = set_up_session(options);  // every user error (config, atlas, trace) surfaces here
+  throw_if_interrupted("loading");
   SdlGuard sdl;
 
   // ---- the GL context: a window, or an offscreen framebuffer ----
@@ -74,6 +93,7 @@ int run_player(const PlayerOptions& options) {
                                               " (fix: run with --headless where there is no display)");
     }
     sdl.active = true;
+    if (!options.headless) require_display();
   }
   try {
     gl = options.headless ? view::create_headless_context(cs) : view::create_window_context(cs);
@@ -119,7 +139,6 @@ int run_player(const PlayerOptions& options) {
   std::vector<std::uint8_t> pixels;
   const char* shown_notice = nullptr;
 
-  install_interrupt_handlers();
   const Clock::time_point start = Clock::now();
   double input_time_s = 0.0;
   double last_activity_s = 0.0;

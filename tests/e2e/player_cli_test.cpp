@@ -2,13 +2,22 @@
 // real numbers on the rendered PNGs.
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <opencv2/imgcodecs.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <thread>
 #include <fstream>
 #include <sstream>
 
+#include "atlas/manifest_io.hpp"
 #include "tests/player/app/tiny_atlas.hpp"
 #include "tests/support/run_command.hpp"
 #include "tests/support/small_disk.hpp"
@@ -374,4 +383,78 @@ TEST_CASE("out DIR appears only when the run is complete and never replaces othe
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("holds files other than frame_*.png") != std::string::npos);
   CHECK(fs::exists(dir / "atlas"));
+}
+
+namespace {
+
+/// An atlas that takes seconds to load: `pages` pages of 2048 px noise (which PNG cannot
+/// compress, so decoding is slow), all naming the same three files.
+fs::path write_slow_atlas(const fs::path& dir, int pages) {
+  fs::create_directories(dir);
+  const int n = 2048;
+  cv::Mat color(n, n, CV_8UC4);
+  cv::Mat normal(n, n, CV_8UC3);
+  cv::Mat height(n, n, CV_16UC1);
+  cv::randu(color, 0, 255);
+  cv::randu(normal, 0, 255);
+  cv::randu(height, 0, 65535);
+  cv::imwrite((dir / "c.png").string(), color);
+  cv::imwrite((dir / "n.png").string(), normal);
+  cv::imwrite((dir / "h.png").string(), height);
+  np::atlas::Manifest m;
+  m.frame_width_px = n;
+  m.frame_height_px = n;
+  m.extent_m = 0.3;
+  m.height_scale_m = 1e-6;
+  m.fps = 28.0;
+  m.frame_count = pages;
+  for (int i = 0; i < pages; ++i) m.pages.push_back({"c.png", "n.png", "h.png", i, 1, 1});
+  m.centroid_uv.assign(static_cast<std::size_t>(pages), {0.5, 0.5});
+  np::atlas::write_manifest(m, dir);
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("SIGTERM while the player loads an atlas exits 130 within a second", "[e2e][player][signal]") {
+  np::test::TempDir dir("player-sigterm-load");
+  const fs::path atlas = write_slow_atlas(dir / "atlas", 12);
+  std::vector<std::string> args = {player(), "--atlas", atlas.string(), "--headless", "--frames", "5", "--size", "64x64", "-q"};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  const auto started = std::chrono::steady_clock::now();
+  REQUIRE(posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ) == 0);
+  posix_spawn_file_actions_destroy(&fa);
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  const auto killed = std::chrono::steady_clock::now();
+  REQUIRE(kill(pid, SIGTERM) == 0);
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  CHECK(std::chrono::steady_clock::now() - killed < std::chrono::seconds(1));
+  // Before: the default action killed it (143 to a shell).
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);
+  INFO("killed after " << std::chrono::duration<double>(killed - started).count() << " s");
+}
+
+TEST_CASE("with no display and no --headless the player exits 1 with a hint", "[e2e][player]") {
+  np::test::TempDir dir("player-no-display");
+  const fs::path atlas = np::test::write_tiny_atlas(dir / "atlas");
+  // Before: SDL fell back to its offscreen driver and the player ran unseen, exit 0.
+  const auto r = run_command({player(), "--atlas", atlas.string(), "--frames", "3", "--size", "64x64", "-q"}, 120.0,
+                             {"DISPLAY=", "WAYLAND_DISPLAY=", "SDL_VIDEODRIVER="});
+  INFO(r.err);
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("player: error: there is no display") != std::string::npos);
+  CHECK(r.err.find("--headless") != std::string::npos);
+  // Asked for by name, the offscreen driver still runs the windowed path (docs/player.md).
+  const auto named = run_command({player(), "--atlas", atlas.string(), "--frames", "3", "--size", "64x64", "-q"}, 120.0,
+                                 {"DISPLAY=", "WAYLAND_DISPLAY=", "SDL_VIDEODRIVER=offscreen"});
+  INFO(named.err);
+  CHECK(named.exit_code == 0);
 }
