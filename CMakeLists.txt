@@ -12,6 +12,9 @@ endif()
 
 option(NP_WERROR "Treat compiler warnings as errors" OFF)
 option(NP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# NP_ASSERT (atlas/np_assert.hpp) guards index bookkeeping; only the release preset's benchmarks
+# turn it off. Not keyed on NDEBUG: RelWithDebInfo, the default and CI build, defines NDEBUG.
+option(NP_ASSERTS "Check NP_ASSERT conditions" ON)
 option(NP_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(NP_BUILD_BENCH "Build the benchmark programs under tests/bench" ON)
 option(NP_BUILD_PLAYER "Build the real-time player (SDL2, OpenGL, xwiimote)" ON)
@@ -26,6 +29,9 @@ target_compile_options(np_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:$
 if(NP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(NOT NP_ASSERTS)
+  add_compile_definitions(NP_ASSERTS_OFF)
 endif()
 
 # ---- dependencies: Debian packages, found with find_package / pkg-config ----

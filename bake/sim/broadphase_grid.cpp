@@ -13,6 +13,7 @@
 #include <cstring>
 #include <limits>
 
+#include "atlas/np_assert.hpp"
 #include "bake/sim/lanes.hpp"
 #include "bake/sim/step_phases.hpp"
 
@@ -196,6 +197,7 @@ bool build(const Model& m, Scratch::Impl& w) {
     if (total > std::numeric_limits<std::int32_t>::max()) return false;
   }
   gs.cell_begin[uz(cells)] = static_cast<std::int32_t>(total);
+  NP_ASSERT(ran >= 1 && ran <= static_cast<int>(gs.worker_cursor.size()));
   gs.entries.resize(uz(total));
   w.pool.run(G, [&](int worker, std::int64_t b, std::int64_t e) {
     auto& cursor = gs.worker_cursor[uz(worker)];
@@ -261,7 +263,9 @@ void broadphase_grid(const Model& m, Scratch::Impl& w, std::vector<SegmentPair>&
 
   out.clear();
   for (const auto& cp : gs.chunk_pairs) {
+    NP_ASSERT(cp.worker >= 0 && cp.worker < static_cast<int>(w.workers.size()));
     const auto& list = w.workers[uz(cp.worker)].pairs;
+    NP_ASSERT(cp.begin <= cp.end && cp.end <= static_cast<std::int64_t>(list.size()));
     out.insert(out.end(), list.begin() + cp.begin, list.begin() + cp.end);
   }
   // 4. Oversize segments against everything (rare: fast or blown-up segments).
@@ -306,6 +310,7 @@ bool broadphase_grid_of(const Model& m, Scratch::Impl& w, const std::vector<std:
     for_cells_of(gs, gs.range[uz(q)], [&](std::int64_t c, std::int32_t, std::int32_t, std::int32_t) { ++gs.cell_begin[uz(c) + 1]; });
   for (std::int64_t c = 0; c < cells; ++c) gs.cell_begin[uz(c) + 1] += gs.cell_begin[uz(c)];
   auto& col = gs.query;
+  NP_ASSERT(cells <= gs.max_cells);
   const std::size_t listed = uz(gs.cell_begin[uz(cells)]) + GridScratch::kQueryPad;
   for (std::size_t k = 0; k < 3; ++k) col.lo[k].resize(listed), col.hi[k].resize(listed), col.cell[k].resize(listed);
   col.seg.resize(listed);

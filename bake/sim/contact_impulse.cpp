@@ -19,6 +19,7 @@
 #include <cmath>
 #include <limits>
 
+#include "atlas/np_assert.hpp"
 #include "bake/sim/segment_distance.hpp"
 #include "bake/sim/step_phases.hpp"
 
@@ -142,7 +143,10 @@ void for_each_group(Scratch::Impl& w, F&& f) {
 }
 
 // The active contacts of group g this substep (copies, in the order they became active).
-inline ActiveContact* active_begin(Scratch::Impl& w, int g) { return w.active.data() + w.contact_group[uz(g)]; }
+inline ActiveContact* active_begin(Scratch::Impl& w, int g) {
+  NP_ASSERT(g >= 0 && g < kContactGroups && uz(w.contact_group[uz(g) + 1]) <= w.active.size());
+  return w.active.data() + w.contact_group[uz(g)];
+}
 inline ActiveContact* active_end(Scratch::Impl& w, int g) { return active_begin(w, g) + w.active_count[uz(g)].n; }
 
 // The constraint of contact c at the current positions: C = n . (p_a - p_b) - D (< 0: too
@@ -192,6 +196,27 @@ void track_closest(const Model& m, const State& st, Scratch::Impl& w, int g) {
                      });
 }
 
+// Where key q (3 g + kind, as group_contacts sorts) starts in Impl::contacts.
+std::int64_t key_start(const Scratch::Impl& w, int q) {
+  if (q == 3 * kContactGroups) return w.contact_group[kContactGroups];
+  const auto g = uz(q / 3);
+  return q % 3 == 0 ? w.contact_group[g] : q % 3 == 1 ? w.contact_tracked[g] : w.contact_hot[g];
+}
+
+// The counting sort's offsets: every found contact gets one place, groups and kinds in order.
+void check_groups(const Scratch::Impl& w, std::int64_t found) {
+  NP_ASSERT(w.contact_group[0] == 0 && w.contact_group[kContactGroups] == found);
+  for (int q = 0; q < 3 * kContactGroups; ++q) NP_ASSERT(key_start(w, q) <= key_start(w, q + 1));
+}
+
+// After the scatter the last chunk's cursors stand where the next key starts: no contact was
+// written twice or into another group.
+void check_scatter(const Scratch::Impl& w) {
+  if (w.chunks.empty()) return;
+  const auto& last = w.chunks.back().group_count;
+  for (int q = 0; q < 3 * kContactGroups; ++q) NP_ASSERT(last[uz(q)] == key_start(w, q + 1));
+}
+
 }  // namespace
 
 void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
@@ -226,6 +251,9 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
   const auto chunks = static_cast<std::int64_t>(w.chunks.size());
   auto chunk_contacts = [&](std::int64_t k) {
     const ChunkOut& out = w.chunks[uz(k)];
+    NP_ASSERT(out.worker >= 0 && uz(out.worker) < w.workers.size());
+    NP_ASSERT(out.contacts_begin <= out.contacts_end &&
+              uz(out.contacts_end) <= w.workers[uz(out.worker)].contacts.size());
     Contact* first = w.workers[uz(out.worker)].contacts.data();
     return std::pair<Contact*, Contact*>(first + out.contacts_begin, first + out.contacts_end);
   };
@@ -290,6 +318,7 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
     }
   }
   w.contact_group[kContactGroups] = total;
+  check_groups(w, static_cast<std::int64_t>(found));
   w.contacts.resize(uz(total));
   w.active.resize(uz(total));
   w.contact_active.resize(uz(total));
@@ -298,6 +327,7 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
     auto [c, end] = chunk_contacts(k);
     for (; c != end; ++c) w.contacts[uz(offset[uz(key(*c))]++)] = *c;
   }, min_chunks);
+  check_scatter(w);
 }
 
 void impulse_positions(const Model& m, State& st, Scratch::Impl& w, ContactPasses mode) {

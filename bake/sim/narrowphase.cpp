@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "atlas/np_assert.hpp"
 #include "bake/sim/segment_distance.hpp"
 #include "bake/sim/step_phases.hpp"
 
@@ -152,6 +153,7 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, doubl
     w.pairs.clear();
     for (const ChunkOut& out : w.chunks) {
       const auto& listed = w.workers[uz(out.worker)].pairs;
+      NP_ASSERT(out.pairs_begin <= out.pairs_end && uz(out.pairs_end) <= listed.size());
       w.pairs.insert(w.pairs.end(), listed.begin() + out.pairs_begin, listed.begin() + out.pairs_end);
     }
     w.cache.compact = false;

@@ -22,6 +22,7 @@
 #include <cmath>
 #include <iterator>
 
+#include "atlas/np_assert.hpp"
 #include "bake/sim/segment_distance.hpp"
 #include "bake/sim/step_phases.hpp"
 
@@ -207,6 +208,7 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
     runs.resize(out);
     fresh.swap(pc.merged);
   }
+  NP_ASSERT(runs.back() == fresh.size());
   // In parallel: each worker merges the pairs whose first segment lies in its share of the
   // segments, at offsets counted first (so the result is one list in pair order).
   const int T = w.pool.size();
@@ -224,6 +226,7 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
     oe = k + 1 == parts ? old.size() : split(old, k + 1);
     fb = k == 0 ? 0 : split(fresh, k);
     fe = k + 1 == parts ? fresh.size() : split(fresh, k + 1);
+    NP_ASSERT(ob <= oe && oe <= old.size() && fb <= fe && fe <= fresh.size());
   };
   w.pool.run(parts, [&](int, std::int64_t b, std::int64_t e) {
     for (auto k = b; k < e; ++k) {
@@ -254,6 +257,8 @@ void find_candidate_pairs(const Model& m, const State& st, Scratch::Impl& w, dou
       }
       for (; i < oe; ++i)
         if (keep(old[i])) *out++ = old[i];
+      // The count pass and this one must agree, or parts overwrite each other.
+      NP_ASSERT(out == pc.merged.data() + (k + 1 == parts ? total : w.workers[uz(k + 1)].count));
     }
   }, 1);
   w.pairs.swap(pc.merged);

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "atlas/np_assert.hpp"
 #include "bake/sim/step_phases.hpp"
 
 namespace np::sim {
@@ -77,6 +78,9 @@ enum { kBroad, kIntegrate, kTools, kNarrow, kSolve, kPan, kStats };
 
 void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail detail) {
   Scratch::Impl& w = scratch.impl();
+  // Scratch is sized for one model: the phases index its buffers by that model's counts.
+  NP_ASSERT(w.workers.size() == uz(w.pool.size()) && w.x_prev.cols() == st.x.cols());
+  NP_ASSERT(st.x.cols() == m.masses && w.aabb.size() >= uz(m.segments));
   const bool thesis = m.spec.contact.model == ContactModel::kThesis;
   PhaseClock clock(w);
   w.last_contacts = 0;  // the most contacts any substep resolved

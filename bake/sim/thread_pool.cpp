@@ -3,6 +3,7 @@
 // yield the core for a while (so that more threads than cores, or a busy machine, still make
 // progress), then block on it with std::atomic::wait. The caller waits on the pending count the
 // same way.
+#include "atlas/np_assert.hpp"
 #include "bake/sim/thread_pool.hpp"
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -44,6 +45,8 @@ ThreadPool::~ThreadPool() {
 }
 
 void ThreadPool::dispatch(Job job, void* ctx, std::int64_t n) {
+  // One job at a time: a job that runs the pool again would overwrite the one in flight.
+  NP_ASSERT(n >= threads_ && pending_.load(std::memory_order_relaxed) == 0);
   job_ = job;
   ctx_ = ctx;
   n_ = n;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "atlas/np_assert.hpp"
 #include "player/model/food_model.hpp"
 #include "player/model/stages.hpp"
 
@@ -83,6 +84,25 @@ void build_y_edges(Model& m) {
     if (m.neighbours[c][kPosY] >= 0) m.edges.push_back({c, m.neighbours[c][kPosY]});
 }
 
+// The index lists every stage walks without bounds checks: each entry names a cell, and the
+// grid and cell lists are each other's inverse. Once per compile, so it costs nothing per frame.
+void check_lists(const Model& m) {
+  const int n = m.cell_count();
+  auto cell = [n](int c) { return c >= 0 && c < n; };
+  NP_ASSERT(m.grid_to_cell.size() == static_cast<std::size_t>(m.grid_nx) * static_cast<std::size_t>(m.grid_ny));
+  NP_ASSERT(m.cell_i.size() == static_cast<std::size_t>(n) && m.cell_j.size() == static_cast<std::size_t>(n));
+  NP_ASSERT(m.neighbours.size() == static_cast<std::size_t>(n) && m.area_m2.size() == static_cast<std::size_t>(n));
+  for (int c = 0; c < n; ++c) {
+    NP_ASSERT(m.cell_at(m.cell_i[c], m.cell_j[c]) == c);
+    for (int nb : m.neighbours[c]) NP_ASSERT(nb == -1 || cell(nb));
+  }
+  NP_ASSERT(m.edge_x_count >= 0 && m.edge_x_count <= static_cast<int>(m.edges.size()));
+  for (const auto& e : m.edges) NP_ASSERT(cell(e[0]) && cell(e[1]));
+  for (const auto& q : m.quads) NP_ASSERT(cell(q[0]) && cell(q[1]) && cell(q[2]) && cell(q[3]));
+  NP_ASSERT(m.quad_rel_m.size() == m.quads.size() && m.wall_normal.size() == m.wall_cells.size());
+  for (int c : m.wall_cells) NP_ASSERT(cell(c));
+}
+
 // Clip 0's loop also fills the single-clip fields (what a set of one plays, as before sets).
 void build_loops(Model& m, const ClipSetSpec& set) {
   detail::build_clip_set(m, set);
@@ -109,11 +129,13 @@ Model compile_model(const ModelConfig& config, const ClipSetSpec& set) {
   build_cells(m);
   build_lists(m);
   build_y_edges(m);
+  check_lists(m);
   build_loops(m, set);
   return m;
 }
 
 double volume(const Model& model, const State& state) {
+  NP_ASSERT(state.height_m.size() <= model.area_m2.size());
   double v = 0.0;  // [2.2] V_c = Σ_N S f   ([2.1] per cell)
   for (std::size_t c = 0; c < state.height_m.size(); ++c) v += model.area_m2[c] * state.height_m[c];
   return v;
@@ -121,6 +143,7 @@ double volume(const Model& model, const State& state) {
 
 Eigen::Vector2d centre_of_gravity(const Model& model, const std::vector<double>& f) {
   // [2.4] G_c = (1/V_c) Σ S f m_ij   (S kept so non-uniform cells stay right)
+  NP_ASSERT(f.size() <= model.area_m2.size());
   double v = 0.0;
   Eigen::Vector2d g(0.0, 0.0);
   for (std::size_t c = 0; c < f.size(); ++c) {

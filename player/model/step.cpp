@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "atlas/np_assert.hpp"
 #include "player/model/stages.hpp"
 
 namespace np::food {
@@ -86,6 +87,10 @@ void step(const Model& model, State& state, Scratch& scratch, Stats& stats, cons
   const double dt = motion.dt_s;
   const double dt_scale = dt / model.config.reference_dt_s;
   StageTimer timer{stats, start};
+  // The stages index the state by the model's cells and quads without checks.
+  const auto cells = static_cast<std::size_t>(model.cell_count());
+  NP_ASSERT(state.height_m.size() == cells && state.previous_height_m.size() == cells);
+  NP_ASSERT(state.tex_offset_m.size() == static_cast<std::size_t>(model.quad_count()));
   std::copy(state.height_m.begin(), state.height_m.end(), state.previous_height_m.begin());
   state.previous_gc_m = state.gc_m;
 
