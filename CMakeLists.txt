@@ -12,6 +12,7 @@ endif()
 
 option(NP_WERROR "Treat compiler warnings as errors" OFF)
 option(NP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(NP_TSAN "Build with ThreadSanitizer (the tsan preset)" OFF)
 # NP_ASSERT (atlas/np_assert.hpp) guards index bookkeeping; only the release preset's benchmarks
 # turn it off. Not keyed on NDEBUG: RelWithDebInfo, the default and CI build, defines NDEBUG.
 option(NP_ASSERTS "Check NP_ASSERT conditions" ON)
@@ -29,6 +30,10 @@ target_compile_options(np_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:$
 if(NP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(NP_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 if(NOT NP_ASSERTS)
   add_compile_definitions(NP_ASSERTS_OFF)

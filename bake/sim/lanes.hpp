@@ -15,7 +15,10 @@ typedef long long M4 __attribute__((vector_size(32)));           ///< masks of V
 typedef std::int32_t I4 __attribute__((vector_size(16)));        ///< four 32-bit integers
 }  // namespace np::sim::lanes
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+// Not under ThreadSanitizer: the clones' ifunc resolver is instrumented and runs while the
+// dynamic loader relocates, before the TSan runtime is up (the program dies before main). The
+// default clone gives the same bits.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__)
 #define NP_LANES_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define NP_LANES_CLONES
