@@ -6,7 +6,13 @@ namespace np::clip::h5 {
 
 void silence_errors() {
   static std::once_flag once;
-  std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+  std::call_once(once, [] {
+    // Every handle is closed by its owner (h5::Id). HDF5's own exit-time cleanup would only
+    // retry what already failed: a file whose flush failed on a full disk made it crash (SIGSEGV
+    // after our error line). It must be turned off before the library initialises.
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  });
 }
 
 std::string last_error() {
@@ -20,6 +26,15 @@ std::string last_error() {
       },
       &innermost);
   H5Eclear2(H5E_DEFAULT);
+  // A failed write's description carries the time, descriptor and buffer address around the
+  // system's own words; the line keeps those ("No space left on device").
+  const std::string key = "error message = '";
+  const std::size_t at = innermost.find(key);
+  if (at != std::string::npos) {
+    const std::size_t begin = at + key.size();
+    const std::size_t end = innermost.find('\'', begin);
+    if (end != std::string::npos) return innermost.substr(begin, end - begin);
+  }
   return innermost;
 }
 

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -26,6 +27,7 @@
 #include "bake/clip/clip_io.hpp"
 #include "tests/support/run_command.hpp"
 #include "tests/support/scenes.hpp"
+#include "tests/support/small_disk.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace {
@@ -442,4 +444,29 @@ TEST_CASE("bake validate: a pan motion faster than the documented bound names it
   CHECK(r.err.find("s.yaml:6:") != std::string::npos);
   CHECK(r.err.find("pan.motion[0]") != std::string::npos);
   CHECK(r.err.find("faster than 2 m/s") != std::string::npos);
+}
+
+TEST_CASE("bake simulate and bake run onto a full disk are exit 3 naming the output, not a crash") {
+  np::test::TempDir dir("e2e-sim");
+  std::string text = tiny_scene("", "output: {checkpoint_every_s: 0.2}\n", "2.0");
+  text.replace(text.find("count: 4"), 8, "count: 40");  // a clip of about 100 kB
+  const auto scene = dir.write("s.yaml", text);
+  np::test::SmallDisk disk(dir / "disk", 64 * 1024);
+  if (!disk.mounted()) {
+    WARN("cannot mount a tmpfs here; the full-disk test is skipped");
+    return;
+  }
+  for (const std::string& cmd : {std::string("simulate"), std::string("run")}) {
+    const auto out = (disk / (cmd == "run" ? "out" : "c.h5")).string();
+    const auto r = run_command({bake(), cmd, scene.string(), "-o", out, "-q"});
+    INFO(cmd << ": " << r.err);
+    // Before: HDF5's exit-time cleanup of the file whose flush failed died of SIGSEGV (139).
+    CHECK(r.exit_code == 3);
+    CHECK(r.err.find("No space left on device") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(cmd == "run" ? disk / "out" / "clip.h5" : disk / "c.h5"));
+    std::vector<fs::path> left;
+    for (const auto& e : fs::directory_iterator(disk.path())) left.push_back(e.path());
+    for (const fs::path& p : left) fs::remove_all(p);  // the partial file: room for the next command
+  }
 }
