@@ -1,9 +1,9 @@
 #include "atlas/yaml_strict.hpp"
 
+#include "atlas/bounded_file.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -109,21 +109,9 @@ std::optional<Document> parse(std::string text, const std::string& name, Diagnos
 }  // namespace
 
 std::optional<Document> load_file(const std::string& path, Diagnostics& diag) {
-  std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
-    diag.add({path, 0, 0, "", "is not a regular file", "pass the path of a YAML file"});
-    return std::nullopt;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diag.add({path, 0, 0, "", "cannot open the file", "check the path and its permissions"});
-    return std::nullopt;
-  }
-  // One byte past the limit is enough to know the file is too long (a FIFO never ends).
-  std::string text(kMaxBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  return parse(std::move(text), path, diag);
+  std::optional<std::string> text = read_bounded(path, kMaxBytes, "the file", "check the path and its permissions", diag);
+  if (!text) return std::nullopt;
+  return parse(*std::move(text), path, diag);
 }
 
 std::optional<Document> load_string(const std::string& text, const std::string& name, Diagnostics& diag) {

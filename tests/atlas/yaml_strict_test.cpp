@@ -159,5 +159,5 @@ TEST_CASE("a file over 1 MiB, or not a regular file, is refused without reading 
   np::Diagnostics diag;
   CHECK_FALSE(np::yaml::load_file("/dev/zero", diag));
   REQUIRE(diag.size() == 1);
-  CHECK(first_line(diag) == "/dev/zero: error: is not a regular file (fix: pass the path of a YAML file)");
+  CHECK(first_line(diag) == "/dev/zero: error: is not a regular file (fix: check the path and its permissions)");
 }

@@ -124,7 +124,7 @@ TEST_CASE("bake validate: a missing scene file and malformed YAML are exit 2") {
   np::test::TempDir dir("e2e-validate");
   auto r = run_command({bake(), "validate", (dir / "nope.yaml").string()});
   REQUIRE(r.exit_code == 2);
-  REQUIRE(r.err.find("nope.yaml: error: cannot open the file") != std::string::npos);
+  REQUIRE(r.err.find("nope.yaml: error: cannot read the file") != std::string::npos);
   const auto bad = dir.write("bad.yaml", "scene:\n  name: [x\n");
   r = run_command({bake(), "validate", bad.string()});
   REQUIRE(r.exit_code == 2);
