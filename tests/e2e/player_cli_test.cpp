@@ -420,16 +420,9 @@ TEST_CASE("SIGTERM while the player loads an atlas exits 130 within a second", "
   np::test::TempDir dir("player-sigterm-load");
   const fs::path atlas = write_slow_atlas(dir / "atlas", 12);
   std::vector<std::string> args = {player(), "--atlas", atlas.string(), "--headless", "--frames", "5", "--size", "64x64", "-q"};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
   const auto started = std::chrono::steady_clock::now();
-  REQUIRE(posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ) == 0);
-  posix_spawn_file_actions_destroy(&fa);
+  const pid_t pid = np::test::spawn_silenced(args, 2);
+  REQUIRE(pid > 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(700));
   const auto killed = std::chrono::steady_clock::now();
   REQUIRE(kill(pid, SIGTERM) == 0);

@@ -206,15 +206,8 @@ TEST_CASE("bake set: SIGTERM mid-set exits 130, and the rerun bakes only the mis
   REQUIRE(run_command({bake(), "set", set.string(), "-o", (dir / "ref").string(), "-q"}).exit_code == 0);
   const std::string out = (dir / "out").string();
   std::vector<std::string> args = {bake(), "set", set.string(), "-o", out, "--jobs", "1", "--progress", "json"};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  REQUIRE(posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ) == 0);
-  posix_spawn_file_actions_destroy(&fa);
+  const pid_t pid = np::test::spawn_silenced(args, 1);
+  REQUIRE(pid > 0);
   // rest and twin are finished and slow (the last, 6 s) is simulating: stop it there.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (!(fs::exists(dir / "out/twin/render.json") && fs::exists(dir / "out/slow/.clip.h5.partial")) &&

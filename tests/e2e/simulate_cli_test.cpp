@@ -302,15 +302,8 @@ TEST_CASE("bake simulate: a real SIGINT writes a checkpoint and exits 130 and --
   const std::string out = (dir / "c.h5").string();
   const fs::path partial = dir / ".c.h5.partial";
   std::vector<std::string> args = {bake(), "simulate", scene.string(), "-o", out, "--progress", "json"};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  REQUIRE(posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ) == 0);
-  posix_spawn_file_actions_destroy(&fa);
+  const pid_t pid = np::test::spawn_silenced(args, 1);
+  REQUIRE(pid > 0);
   // Wait until the bake is under way (its staging file exists), then interrupt it.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (!fs::exists(partial) && std::chrono::steady_clock::now() < deadline) {

@@ -21,4 +21,8 @@ struct CommandResult {
 CommandResult run_command(const std::vector<std::string>& argv, double timeout_s = 120.0,
                           const std::vector<std::string>& env = {});
 
+/// Starts `argv[0]` with `argv` in the background with file descriptor `silenced` (1 or 2) sent
+/// to /dev/null, for tests that signal a running program; returns its pid (-1 on failure).
+int spawn_silenced(const std::vector<std::string>& argv, int silenced);
+
 }  // namespace np::test
