@@ -1,0 +1,2 @@
+display: {width_px: 1e400}
+model: {grid_points_across: 100000}

@@ -1,0 +1,3 @@
+scene:
+  nmae: typo
+  "a\nb": 1
