@@ -82,21 +82,33 @@ void InputMapper::push(const InputEvent& e) {
       break;
     }
     case EventKind::kConnected:
-    case EventKind::kDisconnected: {
-      const auto s = static_cast<std::size_t>(e.code);
-      if (s < connected_.size()) connected_[s] = e.kind == EventKind::kConnected;
-      // A device that comes back starts afresh: its old bias and tilt may no longer hold.
-      Imu* imu = static_cast<Source>(e.code) == Source::kWiimote      ? &wii_
-                 : static_cast<Source>(e.code) == Source::kController ? &pad_
-                                                                      : nullptr;
-      if (imu != nullptr) {
-        imu->filter.reset();
-        imu->has_gyro = false;
-        imu->last_accel_t_s = -1.0;
-      }
+    case EventKind::kDisconnected:
+      on_source(e);
       break;
-    }
   }
+}
+
+void InputMapper::on_source(const InputEvent& e) {
+  const auto s = static_cast<std::size_t>(e.code);
+  if (s < connected_.size()) connected_[s] = e.kind == EventKind::kConnected;
+  const auto source = static_cast<Source>(e.code);
+  if (source != Source::kWiimote && source != Source::kController) return;
+  // A device that comes back starts afresh: its old bias and tilt may no longer hold.
+  Imu& imu = source == Source::kWiimote ? wii_ : pad_;
+  imu.filter.reset();
+  imu.has_gyro = false;
+  imu.last_accel_t_s = -1.0;
+  if (e.kind == EventKind::kDisconnected) release_held();
+}
+
+void InputMapper::release_held() {
+  // A device that vanished sends no releases, and a button event does not say which device sent
+  // it: let go of every held control, else a held d-pad would keep the pan from the next controller.
+  for (const Button b : {Button::kTiltLeft, Button::kTiltRight, Button::kTiltAway, Button::kTiltNear, Button::kShake}) {
+    keyboard_.set_button(b, false);
+  }
+  spatula_.active = false;
+  stick_.setZero();
 }
 
 FrameInput InputMapper::end_frame(double now_s, double dt_s) {

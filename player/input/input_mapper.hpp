@@ -57,7 +57,10 @@ class InputMapper {
  public:
   explicit InputMapper(MapperSettings settings = {});
 
-  /// Applies one event (events must arrive in timestamp order).
+  /// Applies one event (events must arrive in timestamp order). A Wii Remote or controller's
+  /// kDisconnected hands the pan back to the keyboard (level at rest) and lets go of every held
+  /// tilt, shake and spatula control and the stick, whichever device holds them: the vanished
+  /// device cannot send its releases (a key still down on the keyboard acts when pressed again).
   void push(const InputEvent& e);
   /// Closes the frame that ends at input time `now_s`, `dt_s` after the previous one, and
   /// returns its mapped input. Edge flags (reset, activity) are cleared for the next frame.
@@ -80,6 +83,8 @@ class InputMapper {
     double last_accel_t_s = -1.0;
   };
   void on_accel(Imu& imu, const Eigen::Vector3d& f_pan, double t_s);
+  void on_source(const InputEvent& e);
+  void release_held();
 
   MapperSettings settings_;
   Imu wii_;

@@ -1,0 +1,106 @@
+// np_soak_model: soaks the player's model and input path (issue 18, "a soaked player") and
+// prints one CSV row of figures; exit 1 when a check failed (each failure on stderr), 2 on bad
+// arguments. With --trace FILE it writes the same random visitor's events as an input trace for
+// a full player run instead (tests/soak/soak-player).
+//
+//   np_soak_model [--frames N] [--seed S] [--grid POINTS] [--rss-every N] [--warmup N]
+//   np_soak_model --trace FILE [--frames N] [--seed S]
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include "atlas/diagnostics.hpp"
+#include "player/input/trace.hpp"
+#include "tests/soak/soak_run.hpp"
+
+namespace {
+
+using namespace np;
+
+struct Args {
+  soak::SoakOptions soak;
+  std::string trace;
+};
+
+bool parse_long(const char* s, long lo, long& out) {
+  char* end = nullptr;
+  const long v = std::strtol(s, &end, 10);
+  if (end == s || *end != '\0' || v < lo) return false;
+  out = v;
+  return true;
+}
+
+bool parse_args(int argc, char** argv, Args& a) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (i + 1 >= argc) return false;
+    const char* value = argv[++i];
+    long v = 0;
+    if (flag == "--trace") {
+      a.trace = value;
+      continue;
+    }
+    if (!parse_long(value, 0, v)) return false;
+    if (flag == "--frames" && v > 0) a.soak.frames = v;
+    else if (flag == "--seed") a.soak.visitor.seed = static_cast<std::uint64_t>(v);
+    else if (flag == "--grid" && v >= 3 && v <= 1024) a.soak.grid_points_across = static_cast<int>(v);
+    else if (flag == "--rss-every" && v > 0) a.soak.rss_every = v;
+    else if (flag == "--warmup") a.soak.warmup_frames = v;
+    else return false;
+  }
+  return true;
+}
+
+/// The visitor's events over `frames` frames as a noodlepan-trace.
+int write_trace(const Args& a) {
+  soak::RandomVisitor visitor(a.soak.visitor);
+  input::TraceWriter writer(a.trace, a.soak.dt_s);
+  std::vector<input::InputEvent> events;
+  // Up to the last frame's start, so the replay runs exactly `frames` frames.
+  visitor.events_until(static_cast<double>(a.soak.frames - 1) * a.soak.dt_s, events);
+  for (const input::InputEvent& e : events) writer.write(e);
+  writer.commit();
+  const soak::VisitorCounts& c = visitor.counts();
+  std::cerr << "np_soak_model: wrote " << events.size() << " events (" << c.resets << " resets, " << c.unplugs
+            << " unplugs) to " << a.trace << '\n';
+  return 0;
+}
+
+void print_report(const soak::SoakReport& r) {
+  std::printf(
+      "frames,max_volume_error_rel,non_finite,negative_heights,step_allocations,handback_errors,stuck_spatula,"
+      "rss_start_kib,rss_end_kib,rss_drift_kib,rss_max_kib,frame_p50_us,frame_p99_us,resets,unplugs,state_hash\n");
+  std::printf("%ld,%.3e,%ld,%ld,%ld,%ld,%ld,%ld,%ld,%ld,%ld,%.1f,%.1f,%ld,%ld,%016llx\n", r.frames, r.max_volume_error,
+              r.non_finite, r.negative_heights, r.step_allocations, r.handback_errors, r.stuck_spatula, r.rss_start_kib,
+              r.rss_end_kib, r.rss_drift_kib(), r.rss_max_kib, r.frame_p50_us, r.frame_p99_us, r.visitor.resets,
+              r.visitor.unplugs, static_cast<unsigned long long>(r.state_hash));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a;
+  if (!parse_args(argc, argv, a)) {
+    std::cerr << "usage: np_soak_model [--frames N] [--seed S] [--grid 3..1024] [--rss-every N] [--warmup N]"
+                 " [--trace FILE]\n";
+    return 2;
+  }
+  if (!a.trace.empty()) {
+    try {
+      return write_trace(a);
+    } catch (const UserError& e) {
+      std::cerr << e.what() << '\n';
+      return 3;
+    }
+  }
+  a.soak.warmup_frames = std::min(a.soak.warmup_frames, a.soak.frames / 2);
+  const soak::SoakReport r = soak::run_soak(a.soak);
+  print_report(r);
+  const std::string failed = soak::failures(r, a.soak);
+  std::fflush(stdout);
+  if (!failed.empty()) std::cerr << failed;
+  return failed.empty() ? 0 : 1;
+}
