@@ -3,7 +3,8 @@
 // arguments. With --trace FILE it writes the same random visitor's events as an input trace for
 // a full player run instead (tests/soak/soak-player).
 //
-//   np_soak_model [--frames N] [--seed S] [--grid POINTS] [--rss-every N] [--warmup N]
+//   np_soak_model [--frames N] [--seed S] [--config KIOSK.yaml] [--grid POINTS]
+//                 [--surface cylinder|ellipsoid] [--rss-every N] [--warmup N]
 //   np_soak_model --trace FILE [--frames N] [--seed S]
 
 #include <cstdio>
@@ -13,6 +14,8 @@
 #include <string>
 
 #include "atlas/diagnostics.hpp"
+#include "atlas/exit_codes.hpp"
+#include "player/config/app_config.hpp"
 #include "player/input/trace.hpp"
 #include "tests/soak/soak_run.hpp"
 
@@ -23,6 +26,9 @@ using namespace np;
 struct Args {
   soak::SoakOptions soak;
   std::string trace;
+  std::string config;
+  std::string surface;
+  int grid = 0;  ///< 0: the config's
 };
 
 bool parse_long(const char* s, long lo, long& out) {
@@ -33,25 +39,53 @@ bool parse_long(const char* s, long lo, long& out) {
   return true;
 }
 
+/// Flags with a text value; false for an unknown one.
+bool parse_text_flag(const std::string& flag, const char* value, Args& a) {
+  if (flag == "--trace") {
+    a.trace = value;
+  } else if (flag == "--config") {
+    a.config = value;
+  } else if (flag == "--surface" && (std::strcmp(value, "cylinder") == 0 || std::strcmp(value, "ellipsoid") == 0)) {
+    a.surface = value;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 bool parse_args(int argc, char** argv, Args& a) {
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
     if (i + 1 >= argc) return false;
     const char* value = argv[++i];
-    long v = 0;
-    if (flag == "--trace") {
-      a.trace = value;
+    if (flag == "--trace" || flag == "--config" || flag == "--surface") {
+      if (!parse_text_flag(flag, value, a)) return false;
       continue;
     }
+    long v = 0;
     if (!parse_long(value, 0, v)) return false;
     if (flag == "--frames" && v > 0) a.soak.frames = v;
     else if (flag == "--seed") a.soak.visitor.seed = static_cast<std::uint64_t>(v);
-    else if (flag == "--grid" && v >= 3 && v <= 1024) a.soak.grid_points_across = static_cast<int>(v);
+    else if (flag == "--grid" && v >= 3 && v <= 1024) a.grid = static_cast<int>(v);
     else if (flag == "--rss-every" && v > 0) a.soak.rss_every = v;
     else if (flag == "--warmup") a.soak.warmup_frames = v;
     else return false;
   }
   return true;
+}
+
+/// The kiosk config's model and input constants, then the flags that override them.
+void apply_config(Args& a) {
+  if (!a.config.empty()) {
+    config::PlayerConfig c = config::load_player_config(a.config);
+    a.soak.model = c.model;
+    a.soak.mapper = c.app.mapper;
+    a.soak.visitor.wiimote = c.app.mapper.wiimote;
+    a.soak.dt_s = 1.0 / c.app.display.fps;
+  }
+  if (a.grid > 0) a.soak.model.pan.grid_points_across = a.grid;
+  if (a.surface == "ellipsoid") a.soak.model.surface = food::SurfaceVariant::kHalfEllipsoid;
+  if (a.surface == "cylinder") a.soak.model.surface = food::SurfaceVariant::kHalfEllipticCylinder;
 }
 
 /// The visitor's events over `frames` frames as a noodlepan-trace.
@@ -85,16 +119,15 @@ int main(int argc, char** argv) {
   Args a;
   if (!parse_args(argc, argv, a)) {
     std::cerr << "usage: np_soak_model [--frames N] [--seed S] [--grid 3..1024] [--rss-every N] [--warmup N]"
-                 " [--trace FILE]\n";
+                 " [--config FILE] [--surface cylinder|ellipsoid] [--trace FILE]\n";
     return 2;
   }
-  if (!a.trace.empty()) {
-    try {
-      return write_trace(a);
-    } catch (const UserError& e) {
-      std::cerr << e.what() << '\n';
-      return 3;
-    }
+  try {
+    apply_config(a);
+    if (!a.trace.empty()) return write_trace(a);
+  } catch (const UserError& e) {
+    std::cerr << e.what() << '\n';
+    return to_int(e.code());
   }
   a.soak.warmup_frames = std::min(a.soak.warmup_frames, a.soak.frames / 2);
   const soak::SoakReport r = soak::run_soak(a.soak);

@@ -49,12 +49,10 @@ long non_finite_vec(const V& v) {
 }
 
 food::Model soak_model(const SoakOptions& o) {
-  food::ModelConfig cfg;
-  cfg.pan.grid_points_across = o.grid_points_across;
   food::AtlasLoop loop;  // a clip with transitions, so the clock and its jumps run too
   loop.frame_count = 280;
   for (int f = 0; f + 40 < loop.frame_count; f += 20) loop.transitions.push_back({f, f + 40});
-  return food::compile_model(cfg, loop);
+  return food::compile_model(o.model, loop);
 }
 
 /// Who drives the pan and whether the spatula is down, against what the visitor does.
@@ -127,7 +125,7 @@ long resident_kib() {
 
 SoakReport run_soak(const SoakOptions& o, const FrameHook& hook) {
   const food::Model model = soak_model(o);
-  app::FrameDriver driver(model, input::MapperSettings{});
+  app::FrameDriver driver(model, o.mapper);
   RandomVisitor visitor(o.visitor);
   // A reset restores initial_state, so its volume is the reference again after every reset.
   const double reference_m3 = food::volume(model, food::initial_state(model));

@@ -18,7 +18,8 @@ namespace np::soak {
 struct SoakOptions {
   long frames = 1'000'000;
   double dt_s = 1.0 / 60.0;
-  int grid_points_across = 21;  ///< the model's grid (21: the thesis's 317 cells)
+  food::ModelConfig model;       ///< the model's constants (defaults: the thesis's 317-cell pan)
+  input::MapperSettings mapper;  ///< the input mapping's (kiosk.yaml `input:`)
   VisitorSettings visitor;
   long rss_every = 10'000;          ///< frames between resident-memory samples
   long warmup_frames = 10'000;      ///< RSS drift is measured from the first sample after these
