@@ -10,7 +10,7 @@
 display:
   fullscreen: true
   display: 0                        # monitor index
-  width_px: 1280                    # window size when not fullscreen, and headless frame size
+  width_px: 1280                    # window size when not fullscreen, and headless frame size (16..4096)
   height_px: 720
   vsync: true
   fps: 60                           # model step rate; --record writes dt_s = 1/fps
@@ -58,7 +58,7 @@ model:
   pan:
     radius_m: 0.1625                # thesis: 32.5 cm pan
     wall_height_m: 0.064            # thesis: 6.4 cm wall (spill boundary A/B)
-    grid_points_across: 21          # 21 -> the thesis's 317 cells
+    grid_points_across: 21          # 21 -> the thesis's 317 cells; at most 256
     wall_band_m: 0.017              # N_side [2.9]: cells this close to the wall
     container_stiffness_n_per_m: 0.0  # F_c: 0 for a flat floor
   food:

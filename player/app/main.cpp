@@ -9,6 +9,7 @@
 #include "atlas/diagnostics.hpp"
 #include "atlas/exit_codes.hpp"
 #include "player/app/player_options.hpp"
+#include "player/config/app_config.hpp"
 
 int main(int argc, char** argv) {
   np::app::PlayerOptions o;
@@ -49,8 +50,9 @@ int main(int argc, char** argv) {
     const auto x = size.find('x');
     o.width_px = std::stoi(size.substr(0, x));
     o.height_px = std::stoi(size.substr(x + 1));
-    if (o.width_px < 16 || o.height_px < 16 || o.width_px > 8192 || o.height_px > 8192) {
-      std::cerr << "player: error: --size " << size << " is out of range (fix: use 16..8192 on each side)\n";
+    constexpr int kMax = np::config::DisplayConfig::kMaxSidePx;
+    if (o.width_px < 16 || o.height_px < 16 || o.width_px > kMax || o.height_px > kMax) {
+      std::cerr << "player: error: --size " << size << " is out of range (fix: use 16.." << kMax << " on each side)\n";
       return np::to_int(np::ExitCode::kBadInput);
     }
   }

@@ -23,8 +23,8 @@ Eigen::Vector3f color(yaml::MapReader& r, const std::string& key, const Eigen::V
 void read_display(yaml::MapReader r, DisplayConfig& d) {
   d.fullscreen = r.boolean("fullscreen", d.fullscreen);
   d.display = static_cast<int>(r.integer("display", d.display, 0, 16));
-  d.width_px = static_cast<int>(r.integer("width_px", d.width_px, 16, 8192));
-  d.height_px = static_cast<int>(r.integer("height_px", d.height_px, 16, 8192));
+  d.width_px = static_cast<int>(r.integer("width_px", d.width_px, 16, DisplayConfig::kMaxSidePx));
+  d.height_px = static_cast<int>(r.integer("height_px", d.height_px, 16, DisplayConfig::kMaxSidePx));
   d.vsync = r.boolean("vsync", d.vsync);
   d.fps = r.number("fps", d.fps, yaml::Range::between(10.0, 480.0));
   r.finish();

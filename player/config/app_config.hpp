@@ -36,6 +36,8 @@ namespace np::config {
 enum class Backend { kWiimote, kController, kKeyboard };
 
 struct DisplayConfig {
+  /// Largest window or frame side: a 4K display's; larger frames outgrow a kiosk's memory and frame time.
+  static constexpr int kMaxSidePx = 4096;
   bool fullscreen = false;
   int display = 0;        ///< monitor index
   int width_px = 1280;    ///< window size (fullscreen: the display's), headless frame size

@@ -52,8 +52,10 @@ struct PanConfig {
   double wall_height_m = 0.064;  ///< side wall height (thesis: 6.4 cm); the rim is spill boundary A's base, > 0
   /// Grid points across the pan's diameter (the bounding square is n x n points, spacing
   /// 2 r / (n - 1)); only points inside the circle are cells. 21 reproduces the thesis's 317 cells
-  /// (the lattice points of a circle of radius 10 spacings). In [3, 1024].
+  /// (the lattice points of a circle of radius 10 spacings). In [3, kMaxGridPointsAcross].
   int grid_points_across = 21;
+  /// The finest grid a kiosk steps, maps and meshes within a few ms a frame (docs/player-model.md).
+  static constexpr int kMaxGridPointsAcross = 256;
   /// Cells within this distance of the wall are the "side" cells N_side of [2.9]/[2.10]. A width
   /// in metres (not "the outer ring") keeps the wall load independent of the resolution. > 0.
   double wall_band_m = 0.017;

@@ -1,6 +1,7 @@
 #include "player/view/food_fields.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -23,13 +24,71 @@ int nearest_index(const std::vector<Eigen::Vector2d>& points, const Eigen::Vecto
 
 namespace {
 
+// The runs of sources (entries >= 0) in each row of a row-major w x h table. Within a run the
+// nearest entry to a point is the run's clamp of its column, so a nearest-source search visits
+// runs, not sources: a search of every source kept a 1024-point grid's start-up at minutes.
+struct RowRuns {
+  int w = 0;
+  std::vector<std::size_t> row_begin;       ///< [h + 1] first run of each row in `runs`
+  std::vector<std::array<int, 2>> runs;     ///< [lo, hi] columns, inclusive, left to right
+};
+
+RowRuns row_runs(const std::vector<int>& table, int w, int h) {
+  RowRuns r;
+  r.w = w;
+  for (int j = 0; j < h; ++j) {
+    r.row_begin.push_back(r.runs.size());
+    for (int i = 0; i < w; ++i) {
+      if (table[static_cast<std::size_t>(i + w * j)] < 0) continue;
+      if (i > 0 && table[static_cast<std::size_t>(i - 1 + w * j)] >= 0) r.runs.back()[1] = i;
+      else r.runs.push_back({i, i});
+    }
+  }
+  r.row_begin.push_back(r.runs.size());
+  return r;
+}
+
+// Sources of row `j` nearer to `p` than `best`, or as near with a lower index (the tie rule of
+// nearest_index), replace it.
+void nearest_in_row(const RowRuns& r, const std::vector<int>& table, const std::vector<Eigen::Vector2d>& at, int i,
+                    const Eigen::Vector2d& p, std::size_t j, int& best, double& best_d2) {
+  for (std::size_t k = r.row_begin[j]; k < r.row_begin[j + 1]; ++k) {
+    const int col = std::clamp(i, r.runs[k][0], r.runs[k][1]);
+    const int s = table[static_cast<std::size_t>(col) + static_cast<std::size_t>(r.w) * j];
+    const double d2 = (at[static_cast<std::size_t>(s)] - p).squaredNorm();
+    if (d2 < best_d2 || (d2 == best_d2 && s < best)) {
+      best_d2 = d2;
+      best = s;
+    }
+  }
+}
+
+// The source nearest to `p`, which stands at column `i`, row `j` of a table of rows `spacing`
+// apart: rows are searched outwards from `j` until they are farther than the best so far. The
+// answer is nearest_index's over every source, ties included: a run's clamp is its unique
+// nearest column.
+int nearest_source(const RowRuns& r, const std::vector<int>& table, const std::vector<Eigen::Vector2d>& at, int i, int j,
+                   double spacing, const Eigen::Vector2d& p) {
+  const int h = static_cast<int>(r.row_begin.size()) - 1;
+  int best = -1;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (int dj = 0; dj < h; ++dj) {
+    const double dy = (dj - 1e-6) * spacing;  // a hair under the rows' distance, for rounding
+    if (dy > 0.0 && dy * dy > best_d2) break;
+    if (j - dj >= 0) nearest_in_row(r, table, at, i, p, static_cast<std::size_t>(j - dj), best, best_d2);
+    if (dj > 0 && j + dj < h) nearest_in_row(r, table, at, i, p, static_cast<std::size_t>(j + dj), best, best_d2);
+  }
+  return best;
+}
+
 // Every grid point names the cell it shows: itself inside the pan, the nearest cell outside.
 std::vector<int> height_sources(const food::Model& m) {
-  std::vector<int> src(static_cast<std::size_t>(m.grid_nx) * static_cast<std::size_t>(m.grid_ny));
+  const RowRuns runs = row_runs(m.grid_to_cell, m.grid_nx, m.grid_ny);
+  std::vector<int> src(m.grid_to_cell);
   for (int j = 0; j < m.grid_ny; ++j) {
     for (int i = 0; i < m.grid_nx; ++i) {
-      const int c = m.cell_at(i, j);
-      src[static_cast<std::size_t>(i + m.grid_nx * j)] = c >= 0 ? c : nearest_index(m.position_m, food::grid_point_m(m, i, j));
+      int& s = src[static_cast<std::size_t>(i + m.grid_nx * j)];
+      if (s < 0) s = nearest_source(runs, m.grid_to_cell, m.position_m, i, j, m.cell_size_m, food::grid_point_m(m, i, j));
     }
   }
   return src;
@@ -48,14 +107,17 @@ std::vector<int> offset_sources(const food::Model& m) {
     own[static_cast<std::size_t>(i + w * j)] = q;
     centres.push_back(food::grid_point_m(m, i, j) + Eigen::Vector2d::Constant(0.5 * m.cell_size_m));
   }
-  if (centres.empty()) return std::vector<int>(own.size(), -1);
+  if (centres.empty()) return own;
+  const RowRuns runs = row_runs(own, w, h);
+  std::vector<int> src(own);
   for (int j = 0; j < h; ++j) {
     for (int i = 0; i < w; ++i) {
-      int& s = own[static_cast<std::size_t>(i + w * j)];
-      if (s < 0) s = nearest_index(centres, food::grid_point_m(m, i, j) + Eigen::Vector2d::Constant(0.5 * m.cell_size_m));
+      int& s = src[static_cast<std::size_t>(i + w * j)];
+      const Eigen::Vector2d p = food::grid_point_m(m, i, j) + Eigen::Vector2d::Constant(0.5 * m.cell_size_m);
+      if (s < 0) s = nearest_source(runs, own, centres, i, j, m.cell_size_m, p);
     }
   }
-  return own;
+  return src;
 }
 
 }  // namespace

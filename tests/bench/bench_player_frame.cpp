@@ -4,15 +4,18 @@
 //   grid,width,height,stage,mean_s,p99_s
 // one row per stage (input, the model's table-4.1 stages, mapping, mesh, draw, present, frame,
 // and model_total = the whole model step), then a `fps` row per grid whose mean_s column holds
-// frames per second from the mean frame time and p99_s the fps at the p99 frame time.
-// Usage: bench_player_frame [FRAMES=200] [ATLAS_DIR] [RENDER_SCALE=1]  (default atlas: data/atlas, else a
-// generated one; RENDER_SCALE is kiosk.yaml's view.render_scale)
+// frames per second from the mean frame time and p99_s the fps at the p99 frame time, and a
+// `setup` row: seconds to compile the model and build the renderer (both columns).
+// Usage: bench_player_frame [FRAMES=200] [ATLAS_DIR] [RENDER_SCALE=1] [GRIDS=21,128]  (default
+// atlas: data/atlas, else a generated one; RENDER_SCALE is kiosk.yaml's view.render_scale; GRIDS
+// the grid_points_across values to run, comma-separated)
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -35,8 +38,9 @@ namespace {
 constexpr int kWidth = 1280;
 constexpr int kHeight = 720;
 
-void bench_grid(const char* label, int points_across, int frames, const np::atlas::LoadedAtlas& atlas,
-                np::view::GlContext& gl, const np::input::Trace& trace, float render_scale) {
+void bench_grid(int points_across, int frames, const np::atlas::LoadedAtlas& atlas, np::view::GlContext& gl,
+                const np::input::Trace& trace, float render_scale) {
+  const Clock::time_point setup_start = Clock::now();
   np::food::ModelConfig cfg;
   cfg.pan.grid_points_across = points_across;
   const np::food::Model model = np::food::compile_model(cfg, np::app::atlas_loop(atlas.manifest));
@@ -44,6 +48,7 @@ void bench_grid(const char* label, int points_across, int frames, const np::atla
   np::view::RenderSettings look;
   look.render_scale = render_scale;
   np::view::Renderer renderer(model, &texture, look);
+  const double setup_s = np::app::seconds_between(setup_start, Clock::now());
   np::app::FrameDriver driver(model, np::input::MapperSettings{});
   np::input::ReplaySource source(trace, true);
   np::app::StageTimer timer(static_cast<std::size_t>(frames));
@@ -91,7 +96,9 @@ void bench_grid(const char* label, int points_across, int frames, const np::atla
       model_total.push_back(st.total_s);
     }
   }
-  const std::string grid = std::string(label) + "_" + std::to_string(model.cell_count()) + "cells";
+  const std::string across = std::to_string(points_across);
+  const std::string grid = across + "x" + across + "_" + std::to_string(model.cell_count()) + "cells";
+  std::printf("%s,%d,%d,setup,%.4e,%.4e\n", grid.c_str(), kWidth, kHeight, setup_s, setup_s);
   for (int r = 0; r < static_cast<int>(Row::kCount); ++r) {
     const np::app::RowSummary s = timer.summary(static_cast<Row>(r));
     std::printf("%s,%d,%d,%s,%.4e,%.4e\n", grid.c_str(), kWidth, kHeight, np::app::row_name(static_cast<Row>(r)), s.mean_s, s.p99_s);
@@ -129,8 +136,17 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "bench_player_frame: %s, %d frames per grid\n", gl->describe().c_str(), frames);
   std::printf("grid,width,height,stage,mean_s,p99_s\n");
   const float scale = argc > 3 ? std::clamp(static_cast<float>(std::atof(argv[3])), 0.25f, 1.0f) : 1.0f;
-  bench_grid("21x21", 21, frames, atlas, *gl, trace, scale);
-  bench_grid("128x128", 128, frames, atlas, *gl, trace, scale);
+  std::istringstream grids(argc > 4 ? argv[4] : "21,128");
+  for (std::string g; std::getline(grids, g, ',');) {
+    const int across = std::atoi(g.c_str());
+    // Grids past the config's cap are allowed here: they measure why the cap is where it is.
+    if (across < 3 || across > 4 * np::food::PanConfig::kMaxGridPointsAcross) {
+      std::fprintf(stderr, "bench_player_frame: grid %s is out of range (fix: 3..%d)\n", g.c_str(),
+                   4 * np::food::PanConfig::kMaxGridPointsAcross);
+      return 2;
+    }
+    bench_grid(across, frames, atlas, *gl, trace, scale);
+  }
   std::error_code ec;
   fs::remove_all(tmp, ec);
   return 0;

@@ -170,6 +170,12 @@ TEST_CASE("bad arguments - traces and configs are exit 2 with file:line:column",
   CHECK(c.err.find("kiosk.yaml:3:3:") != std::string::npos);
   CHECK(c.err.find("fullscreen") != std::string::npos);  // did you mean
   CHECK(line_count(c.err) == 1);
+
+  // The largest side is a 4K display's: 8192 px frames took 760 MB and 5 s each.
+  const auto big = run_command({player(), "--atlas", atlas.string(), "--headless", "--frames", "1", "--size", "8192x64"}, 30.0);
+  CHECK(big.exit_code == 2);
+  CHECK(big.err.find("16..4096") != std::string::npos);
+  CHECK(line_count(big.err) == 1);
 }
 
 TEST_CASE("headless out FILE.mp4 writes a video and stats prints the stage table", "[e2e][player]") {

@@ -57,6 +57,9 @@ TEST_CASE("app config: wrong values name their place and the fix", "[app][config
   CHECK(scale.rfind("k.yaml:2:17:", 0) == 0);
   CHECK(scale.find("render_scale") != std::string::npos);
   CHECK(first_error("view:\n  render_scale: 0.5\n").empty());
+  // Windows and frames stop at a 4K display's side.
+  CHECK(first_error("display: {width_px: 4096, height_px: 2160}\n").empty());
+  CHECK(first_error("display: {width_px: 4097}\n").find("display.width_px") != std::string::npos);
 }
 
 TEST_CASE("app config: relative paths are relative to the config file", "[app][config]") {

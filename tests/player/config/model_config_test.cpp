@@ -93,6 +93,18 @@ TEST_CASE("model config: out-of-range values name the key and the range", "[conf
   REQUIRE(text.find("model.spill.angle_of_repose_deg") != std::string::npos);
 }
 
+TEST_CASE("model config: the grid stops at the finest a kiosk frame affords", "[config]") {
+  Diagnostics ok;
+  const auto fine = parse("model:\n  pan: {grid_points_across: 256}\n", ok);
+  REQUIRE(fine);
+  CHECK(fine->pan.grid_points_across == 256);
+  Diagnostics diag;
+  CHECK_FALSE(parse("model:\n  pan: {grid_points_across: 257}\n", diag));
+  REQUIRE(diag.size() == 1);
+  CHECK(all(diag).rfind("kiosk.yaml:2:29:", 0) == 0);
+  CHECK(all(diag).find("256") != std::string::npos);
+}
+
 TEST_CASE("model config: cross-field checks and bad choices", "[config]") {
   Diagnostics diag;
   const auto cfg = parse(

@@ -35,6 +35,44 @@ TEST_CASE("food fields: every grid point shows its cell's height, points outside
   CHECK(outside == model.grid_nx * model.grid_ny - 317);
 }
 
+TEST_CASE("food fields: points and texels outside the pan take the nearest source, as a search of all", "[view]") {
+  for (const int across : {21, 34, 63}) {
+    food::ModelConfig cfg;
+    cfg.pan.grid_points_across = across;
+    const food::Model model = food::compile_model(cfg);
+    food::State state = food::initial_state(model);
+    for (int c = 0; c < model.cell_count(); ++c) state.height_m[static_cast<std::size_t>(c)] = 1e-4 * (c + 1);
+    std::vector<Eigen::Vector2d> centres;
+    for (int q = 0; q < model.quad_count(); ++q) {
+      state.tex_offset_m[static_cast<std::size_t>(q)] = Eigen::Vector2d(1e-4 * (q + 1), 0.0);
+      const int c = model.quads[static_cast<std::size_t>(q)][0];
+      centres.push_back(food::grid_point_m(model, model.cell_i[static_cast<std::size_t>(c)], model.cell_j[static_cast<std::size_t>(c)]) +
+                        Eigen::Vector2d::Constant(0.5 * model.cell_size_m));
+    }
+    view::FoodFields fields(model);
+    fields.update(model, state, Eigen::Vector3f(0.0f, 0.0f, 1.0f));
+    const int w = model.grid_nx - 1;
+    int checked = 0;
+    for (int j = 0; j < model.grid_ny; ++j) {
+      for (int i = 0; i < model.grid_nx; ++i) {
+        if (model.cell_at(i, j) >= 0) continue;
+        const int c = view::nearest_index(model.position_m, food::grid_point_m(model, i, j));
+        REQUIRE(fields.height(i, j) == static_cast<float>(state.height_m[static_cast<std::size_t>(c)]));
+        ++checked;
+      }
+    }
+    CHECK(checked == model.grid_nx * model.grid_ny - model.cell_count());
+    // Texels with a quad hold its own offset (the test above); the others the nearest quad's.
+    for (int j = 0; j + 1 < model.grid_ny; ++j) {
+      for (int i = 0; i < w; ++i) {
+        const Eigen::Vector2d p = food::grid_point_m(model, i, j) + Eigen::Vector2d::Constant(0.5 * model.cell_size_m);
+        const int q = view::nearest_index(centres, p);
+        REQUIRE(fields.offsets()[2 * static_cast<std::size_t>(i + w * j)] == static_cast<float>(1e-4 * (q + 1)));
+      }
+    }
+  }
+}
+
 TEST_CASE("food fields: each quad's texel holds its sliding offset", "[view]") {
   const food::Model model = food::compile_model(food::ModelConfig{});
   food::State state = food::initial_state(model);
