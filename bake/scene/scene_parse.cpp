@@ -15,11 +15,14 @@ using yaml::Range;
 
 constexpr std::int64_t kMaxCount = 1'000'000;   // noodles, masses per noodle
 constexpr std::int64_t kMaxSubsteps = 10'000;
+// Validation samples the pan's pose every millisecond of the bake, so the length needs a bound;
+// ten minutes is far beyond any bake (the shipped scenes run 4 to 10 s).
+constexpr double kMaxDuration_s = 600.0;
 
 void read_scene_section(MapReader r, sim::ModelSpec& m) {
   m.name = r.string("name", m.name);
   m.seed = static_cast<std::uint64_t>(r.integer("seed", static_cast<std::int64_t>(m.seed), 0));
-  m.duration_s = r.number("duration_s", m.duration_s, Range::positive());
+  m.duration_s = r.number("duration_s", m.duration_s, Range{0.0, kMaxDuration_s, true, false});
   m.fps = r.number("fps", m.fps, Range::between(1.0, 1000.0));
   r.finish();
 }

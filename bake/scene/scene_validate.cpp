@@ -11,7 +11,12 @@
 namespace np::bake {
 namespace {
 
-constexpr double kMaxMasses = 50'000'000.0;  // far beyond any useful bake; keeps int32 offsets safe
+// Validation compiles the model to check the tools apart (about 70 bytes a mass), so the count
+// is kept where that stays well under 1 GiB; the largest shipped scene has 11,250 masses.
+constexpr double kMaxMasses = 5'000'000.0;
+// Validation follows the tools through every substep of the bake; the longest shipped scene
+// (paper-thesis.yaml) takes 10^6.
+constexpr double kMaxBakeSubsteps = 1e7;
 // The pan's motion bounds (docs/scene.md): a hand swings a 30 cm pan at a few tenths of a metre
 // per second and tilts it by tens of degrees; well past these the solver's contacts (found once
 // per step) could no longer hold the pile in the pan.
@@ -85,6 +90,15 @@ class Checker {
     if (s_.frame_count() < 1) {
       report("scene.duration_s", "duration " + num(m.duration_s) + " s at " + num(m.fps) + " fps records no frame",
              "use duration_s >= " + num(frame_s));
+    }
+    // steps_per_frame as sim::compile_model rounds it, in double: a tiny dt_s overflows an int.
+    const double steps_per_frame = std::max(1.0, std::round(1.0 / (m.fps * m.solver.dt_s)));
+    const double substeps = s_.frame_count() * steps_per_frame * m.solver.substeps;
+    if (substeps > kMaxBakeSubsteps) {
+      report("solver.dt_s",
+             "the bake would take " + num(substeps) + " substeps (frames x steps per frame x substeps), more than " +
+                 num(kMaxBakeSubsteps),
+             "use a larger dt_s, fewer substeps or a shorter scene.duration_s");
     }
   }
 
@@ -199,21 +213,28 @@ class Checker {
       const double speed = (now.d - prev.d).norm() / kStep;
       const double tilt = std::acos(std::clamp(now.R(2, 2), -1.0, 1.0));
       const double turn = std::acos(std::clamp(0.5 * ((prev.R.transpose() * now.R).trace() - 1.0), -1.0, 1.0)) / kStep;
-      const std::string when = " at t = " + num(t) + " s";
-      if (speed > kMaxPanSpeed_m_s) {
-        return report(key, what + " moves the pan at " + num(speed) + " m/s" + when + ", faster than " +
-                               num(kMaxPanSpeed_m_s) + " m/s", "lower the amplitude or the frequency, or slow the keys");
-      }
-      if (tilt > kMaxPanTilt_rad) {
-        return report(key, what + " tilts the pan " + num(tilt / kDeg) + " deg" + when + ", more than " +
-                               num(kMaxPanTilt_rad / kDeg) + " deg", "use smaller tilts");
-      }
-      if (turn > kMaxPanTurn_rad_s) {
-        return report(key, what + " turns the pan at " + num(turn) + " rad/s" + when + ", faster than " +
-                               num(kMaxPanTurn_rad_s) + " rad/s", "lower the tilt amplitude or the frequency");
+      if (speed > kMaxPanSpeed_m_s || tilt > kMaxPanTilt_rad || turn > kMaxPanTurn_rad_s) {
+        return report_pan_bound(key, what, t, speed, tilt, turn);
       }
       prev = now;
     }
+  }
+
+  // The message for the first bound pan_bounds found exceeded at time t (built only then: the
+  // loop runs once a millisecond of the bake).
+  void report_pan_bound(const std::string& key, const std::string& what, double t, double speed, double tilt,
+                        double turn) {
+    const std::string when = " at t = " + num(t) + " s";
+    if (speed > kMaxPanSpeed_m_s) {
+      return report(key, what + " moves the pan at " + num(speed) + " m/s" + when + ", faster than " +
+                             num(kMaxPanSpeed_m_s) + " m/s", "lower the amplitude or the frequency, or slow the keys");
+    }
+    if (tilt > kMaxPanTilt_rad) {
+      return report(key, what + " tilts the pan " + num(tilt / kDeg) + " deg" + when + ", more than " +
+                             num(kMaxPanTilt_rad / kDeg) + " deg", "use smaller tilts");
+    }
+    report(key, what + " turns the pan at " + num(turn) + " rad/s" + when + ", faster than " +
+                    num(kMaxPanTurn_rad_s) + " rad/s", "lower the tilt amplitude or the frequency");
   }
 };
 

@@ -332,3 +332,27 @@ TEST_CASE("a key written twice is an error at the repetition") {
   require_at(d, 4, 3, "noodles.count");
   REQUIRE(contains(d.message, "written twice (first at line 2)"));
 }
+
+TEST_CASE("a scene longer than ten minutes is an error at scene.duration_s, not an endless validation") {
+  // Found by tests/fuzz (scene_fuzz): validation samples the pan's pose every millisecond of the
+  // bake, so a moving pan with duration_s 1e6 kept `bake validate` busy for hours.
+  const np::Diagnostic d = single_error(
+      "scene: {duration_s: 1e6}\n"
+      "pan:\n"
+      "  motion: [{kind: sine, axis: x, amplitude_m: 0.01, frequency_hz: 1}]\n");
+  require_at(d, 1, 21, "scene.duration_s");
+  CHECK(contains(d.fix, "(0, 600]"));
+  CHECK(load("scene: {duration_s: 600}\n").scene.has_value());
+}
+
+TEST_CASE("a scene whose validation would take gigabytes or hours is an error at its key") {
+  // Found by tests/fuzz (scene_fuzz): with two tools, validation compiled the model of 50 million
+  // masses (3.5 GB, minutes) and followed the tools through every one of 10^12 substeps.
+  const np::Diagnostic masses = single_error("noodles: {count: 1000000}\n");
+  CHECK(masses.key == "noodles.count");
+  CHECK(contains(masses.message, "more than 5e+06 masses"));
+  const np::Diagnostic steps = single_error("solver: {dt_s: 1e-9}\n");
+  CHECK(steps.key == "solver.dt_s");
+  CHECK(contains(steps.message, "substeps"));
+  CHECK(load("solver: {dt_s: 1e-5, substeps: 3}\n").scene.has_value());  // 280 x 3571 x 3 = 3e6
+}
