@@ -1,5 +1,6 @@
 // read_clip: loads and checks a whole clip.h5 (docs/clip-format.md).
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -64,11 +65,17 @@ class Reader {
     c.seed = h5::read_attr_uint(f, "seed").value_or(0);
     if (!h5::read_attr_uint(f, "seed")) fail("/", "root attribute 'seed' is missing or not an integer", "bake it again");
     c.fps = number_attr(f, "/", "fps");
-    if (!(c.fps > 0.0)) fail("/", "root attribute 'fps' must be > 0", "bake it again");
+    if (!(c.fps > 0.0) || !std::isfinite(c.fps)) fail("/", "root attribute 'fps' must be finite and > 0", "bake it again");
     h5::Id pan = h5::group(H5Lexists(f, "pan", H5P_DEFAULT) > 0 ? H5Gopen2(f, "/pan", H5P_DEFAULT) : -1);
     if (!pan) fail("/pan", "group is missing", "bake the clip again with this version of bake");
     c.pan_radius_m = number_attr(pan.get(), "/pan", "radius_m");
     c.wall_height_m = number_attr(pan.get(), "/pan", "wall_height_m");
+    if (!(c.pan_radius_m > 0.0) || !std::isfinite(c.pan_radius_m)) {
+      fail("/pan", "attribute 'radius_m' must be finite and > 0", "bake the clip again");
+    }
+    if (!(c.wall_height_m >= 0.0) || !std::isfinite(c.wall_height_m)) {
+      fail("/pan", "attribute 'wall_height_m' must be finite and >= 0", "bake the clip again");
+    }
   }
 
   /// Reads dataset `path` of rank `rank` converted to `mem_type`; checks its class is `cls`.
@@ -87,13 +94,44 @@ class Reader {
     if (d.size() != rank) {
       fail(path, "has rank " + std::to_string(d.size()) + ", expected " + std::to_string(rank), "bake the clip again");
     }
-    std::size_t n = 1;
-    for (hsize_t x : d) n *= static_cast<std::size_t>(x);
+    const std::size_t n = stored_elements(ds.get(), path, d, sizeof(T));
     std::vector<T> out(n);
     if (n > 0 && H5Dread(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0) {
       fail_damaged(path, "cannot read the dataset");
     }
     return out;
+  }
+
+  /// The element count of dataset `ds` with dims `d`, after checking that the file stores them:
+  /// a few bytes of HDF5 can declare a shape of 2^60 elements that were never written.
+  std::size_t stored_elements(hid_t ds, const std::string& path, const std::vector<hsize_t>& d,
+                              std::size_t element_bytes) const {
+    // deflate expands a stored byte to at most 1032 (its longest run); bake writes every chunk.
+    constexpr hsize_t kMaxExpansion = 1032;
+    constexpr hsize_t kSlackBytes = 4096;
+    const hsize_t stored = H5Dget_storage_size(ds);
+    const hsize_t limit = stored * kMaxExpansion + kSlackBytes;
+    hsize_t bytes = element_bytes;
+    for (hsize_t x : d) {
+      if (x != 0 && bytes > limit / x) {
+        fail(path, "declares " + shape(d) + " elements but stores only " + std::to_string(stored) + " bytes",
+             "the file is truncated or damaged: bake it again");
+      }
+      bytes *= x;
+    }
+    return static_cast<std::size_t>(bytes / element_bytes);
+  }
+
+  /// Fails unless every value of dataset `path` is finite (and > 0 when `positive`).
+  template <class T>
+  void expect_finite(const std::string& path, const std::vector<T>& values, bool positive = false) const {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const double v = static_cast<double>(values[i]);
+      if (!std::isfinite(v) || (positive && !(v > 0.0))) {
+        fail(path, "entry " + std::to_string(i) + " is " + (std::isfinite(v) ? "not > 0" : "not a finite number"),
+             "the bake that wrote it went wrong: bake the clip again");
+      }
+    }
   }
 
   void expect_shape(const std::string& path, const std::vector<hsize_t>& got, const std::vector<hsize_t>& want,
@@ -117,6 +155,7 @@ class Reader {
     const auto S = static_cast<hsize_t>(c.strand_count());
     c.diameter_m = read<float>("/topology/diameter_m", H5T_NATIVE_FLOAT, H5T_FLOAT, 1, d);
     expect_shape("/topology/diameter_m", d, {S}, "S = " + std::to_string(S) + " strands in /topology/strand_offsets");
+    expect_finite("/topology/diameter_m", c.diameter_m, true);
   }
 
   void read_frames(Clip& c) {
@@ -145,6 +184,11 @@ class Reader {
     c.stats.interpenetrations =
         read<std::int32_t>("/frames/stats/interpenetrations", H5T_NATIVE_INT32, H5T_INTEGER, 1, d);
     expect_shape("/frames/stats/interpenetrations", d, {F}, f_why);
+    expect_finite("/frames/time_s", c.time_s);
+    expect_finite("/frames/positions", c.positions);
+    expect_finite("/frames/tools", c.tools);
+    expect_finite("/frames/centroid", c.centroid);
+    expect_finite("/frames/pan_pose", c.pan_pose);
     for (std::size_t i = 1; i < c.time_s.size(); ++i) {
       if (!(c.time_s[i] > c.time_s[i - 1])) {
         fail("/frames/time_s", "is not strictly increasing at frame " + std::to_string(i), "bake the clip again");

@@ -138,11 +138,11 @@ void fuzz_dataset(hid_t f, Dataset d, FuzzedDataProvider& in) {
     d.dims[0] = (d.dims[0] + 1) << in.ConsumeIntegralInRange(16, 40);
     unwritten = true;
   }
+  d.values.resize(unwritten ? 0 : element_count(d.dims), 0.0);
   if (mode == 14 && !d.values.empty()) {
     const std::size_t i = in.ConsumeIntegralInRange<std::size_t>(0, d.values.size() - 1);
     d.values[i] = in.ConsumeBool() ? special_number(in) : in.ConsumeFloatingPoint<double>();
   }
-  d.values.resize(unwritten ? 0 : element_count(d.dims), 0.0);
   put_dataset(f, d, file_type_of(is_float, in, mode == 15), unwritten);
 }
 

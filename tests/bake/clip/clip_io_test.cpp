@@ -7,6 +7,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <utility>
 
 #include "atlas/diagnostics.hpp"
 #include "bake/clip/clip_io.hpp"
@@ -384,4 +386,49 @@ TEST_CASE("Clip::to_pan_frame undoes the pan's pose on positions, tools and cent
   CHECK(near(moved.positions, still.positions) < 1e-6);
   CHECK(near(moved.tools, still.tools) < 1e-6);
   CHECK(near(moved.centroid, still.centroid) < 1e-6);
+}
+
+TEST_CASE("read_clip rejects a dataset declaring more elements than the file stores") {
+  // Found by tests/fuzz (clip_layout_fuzz): a few bytes of HDF5 declared 2^40 never-written
+  // elements and read_clip allocated them all before any shape check.
+  np::test::TempDir dir("clip");
+  const std::string path = (dir / "c.h5").string();
+  np::clip::write_clip(make_clip(2), path);
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  H5Ldelete(f, "/frames/time_s", H5P_DEFAULT);
+  const hsize_t n = hsize_t{1} << 40;
+  const hsize_t chunk = 16;
+  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(dcpl, 1, &chunk);
+  const hid_t sp = H5Screate_simple(1, &n, nullptr);
+  H5Dclose(H5Dcreate2(f, "/frames/time_s", H5T_IEEE_F64LE, sp, H5P_DEFAULT, dcpl, H5P_DEFAULT));
+  H5Sclose(sp);
+  H5Pclose(dcpl);
+  H5Fclose(f);
+  const np::UserError e = expect_user_error([&] { np::clip::read_clip(path); });
+  REQUIRE(e.code() == np::ExitCode::kBadInput);
+  const std::string msg = e.what();
+  CHECK(msg.find("/frames/time_s") != std::string::npos);
+  CHECK(msg.find("stores only") != std::string::npos);
+}
+
+TEST_CASE("read_clip rejects non-finite positions and times, and a pan radius that is not > 0") {
+  // Found by tests/fuzz (clip_layout_fuzz): such clips were accepted and reached the renderer.
+  np::test::TempDir dir("clip");
+  const std::string path = (dir / "c.h5").string();
+  Clip nan_position = make_clip(2);
+  nan_position.positions[4] = std::numeric_limits<float>::quiet_NaN();
+  Clip inf_time = make_clip(2);
+  inf_time.time_s[1] = std::numeric_limits<double>::infinity();
+  Clip flat_pan = make_clip(2);
+  flat_pan.pan_radius_m = 0.0;
+  const std::pair<Clip, const char*> cases[] = {
+      {nan_position, "/frames/positions"}, {inf_time, "/frames/time_s"}, {flat_pan, "radius_m"}};
+  for (const auto& [clip, where] : cases) {
+    np::clip::write_clip(clip, path);
+    const np::UserError e = expect_user_error([&] { np::clip::read_clip(path); });
+    INFO(e.what());
+    CHECK(e.code() == np::ExitCode::kBadInput);
+    CHECK(std::string(e.what()).find(where) != std::string::npos);
+  }
 }
