@@ -16,7 +16,8 @@ Range half_open_unit() { return {0.0, 1.0, true, false}; }
 void read_pan(MapReader r, food::PanConfig& p) {
   p.radius_m = r.number("radius_m", p.radius_m, Range::positive());
   p.wall_height_m = r.number("wall_height_m", p.wall_height_m, Range::positive());
-  p.grid_points_across = static_cast<int>(r.integer("grid_points_across", p.grid_points_across, 3, food::PanConfig::kMaxGridPointsAcross));
+  p.grid_points_across =
+      static_cast<int>(r.integer("grid_points_across", p.grid_points_across, 3, food::PanConfig::kMaxGridPointsAcross));
   p.wall_band_m = r.number("wall_band_m", p.wall_band_m, Range::positive());
   p.container_stiffness_n_per_m = r.number("container_stiffness_n_per_m", p.container_stiffness_n_per_m, Range::non_negative());
   if (p.wall_band_m >= p.radius_m)

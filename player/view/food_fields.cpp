@@ -29,8 +29,8 @@ namespace {
 // runs, not sources: a search of every source kept a 1024-point grid's start-up at minutes.
 struct RowRuns {
   int w = 0;
-  std::vector<std::size_t> row_begin;       ///< [h + 1] first run of each row in `runs`
-  std::vector<std::array<int, 2>> runs;     ///< [lo, hi] columns, inclusive, left to right
+  std::vector<std::size_t> row_begin;    ///< [h + 1] first run of each row in `runs`
+  std::vector<std::array<int, 2>> runs;  ///< [lo, hi] columns, inclusive, left to right
 };
 
 RowRuns row_runs(const std::vector<int>& table, int w, int h) {
@@ -67,8 +67,8 @@ void nearest_in_row(const RowRuns& r, const std::vector<int>& table, const std::
 // apart: rows are searched outwards from `j` until they are farther than the best so far. The
 // answer is nearest_index's over every source, ties included: a run's clamp is its unique
 // nearest column.
-int nearest_source(const RowRuns& r, const std::vector<int>& table, const std::vector<Eigen::Vector2d>& at, int i, int j,
-                   double spacing, const Eigen::Vector2d& p) {
+int nearest_source(const RowRuns& r, const std::vector<int>& table, const std::vector<Eigen::Vector2d>& at, int i,
+                   int j, double spacing, const Eigen::Vector2d& p) {
   const int h = static_cast<int>(r.row_begin.size()) - 1;
   int best = -1;
   double best_d2 = std::numeric_limits<double>::infinity();
@@ -88,7 +88,8 @@ std::vector<int> height_sources(const food::Model& m) {
   for (int j = 0; j < m.grid_ny; ++j) {
     for (int i = 0; i < m.grid_nx; ++i) {
       int& s = src[static_cast<std::size_t>(i + m.grid_nx * j)];
-      if (s < 0) s = nearest_source(runs, m.grid_to_cell, m.position_m, i, j, m.cell_size_m, food::grid_point_m(m, i, j));
+      if (s < 0)
+        s = nearest_source(runs, m.grid_to_cell, m.position_m, i, j, m.cell_size_m, food::grid_point_m(m, i, j));
     }
   }
   return src;

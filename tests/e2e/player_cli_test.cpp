@@ -172,7 +172,8 @@ TEST_CASE("bad arguments - traces and configs are exit 2 with file:line:column",
   CHECK(line_count(c.err) == 1);
 
   // The largest side is a 4K display's: 8192 px frames took 760 MB and 5 s each.
-  const auto big = run_command({player(), "--atlas", atlas.string(), "--headless", "--frames", "1", "--size", "8192x64"}, 30.0);
+  const auto big =
+      run_command({player(), "--atlas", atlas.string(), "--headless", "--frames", "1", "--size", "8192x64"}, 30.0);
   CHECK(big.exit_code == 2);
   CHECK(big.err.find("16..4096") != std::string::npos);
   CHECK(line_count(big.err) == 1);

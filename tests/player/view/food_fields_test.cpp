@@ -46,7 +46,8 @@ TEST_CASE("food fields: points and texels outside the pan take the nearest sourc
     for (int q = 0; q < model.quad_count(); ++q) {
       state.tex_offset_m[static_cast<std::size_t>(q)] = Eigen::Vector2d(1e-4 * (q + 1), 0.0);
       const int c = model.quads[static_cast<std::size_t>(q)][0];
-      centres.push_back(food::grid_point_m(model, model.cell_i[static_cast<std::size_t>(c)], model.cell_j[static_cast<std::size_t>(c)]) +
+      centres.push_back(food::grid_point_m(model, model.cell_i[static_cast<std::size_t>(c)],
+                                           model.cell_j[static_cast<std::size_t>(c)]) +
                         Eigen::Vector2d::Constant(0.5 * model.cell_size_m));
     }
     view::FoodFields fields(model);
