@@ -18,9 +18,11 @@ target_link_libraries(np_atlas
   PRIVATE np_warnings)
 
 # np_atlas_images: the OpenCV side both programs share (OpenCV stays out of np_atlas): decodes
-# atlas pages into plain buffers, and picks the codec a video is written with (video_writer.hpp).
+# atlas pages into plain buffers, writes PNG files (png_file.hpp), and picks the codec a video is
+# written with (video_writer.hpp).
 add_library(np_atlas_images
   manifest_images.cpp
+  png_file.cpp
   video_writer.cpp
 )
 target_link_libraries(np_atlas_images

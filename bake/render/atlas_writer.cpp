@@ -7,11 +7,11 @@
 #include <exception>
 #include <thread>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include "atlas/diagnostics.hpp"
 #include "atlas/interrupt.hpp"
 #include "atlas/manifest_io.hpp"
+#include "atlas/png_file.hpp"
 #include "atlas/staged_path.hpp"
 #include "bake/render/frame_view.hpp"
 
@@ -204,13 +204,9 @@ void AtlasRenderer::render_page(int page, PageImages& out, std::vector<RenderScr
 namespace {
 
 void write_png(const fs::path& path, const cv::Mat& img, int compression) {
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path.string(), img, {cv::IMWRITE_PNG_COMPRESSION, compression});
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
-  if (!ok) fail_io(path.string(), "cannot write the page image", "check free space and permissions");
+  const std::string problem = write_png_file(path, img, compression);
+  if (!problem.empty())
+    fail_io(path.string(), "cannot write the page image: " + problem, "check free space and permissions");
 }
 
 }  // namespace

@@ -5,11 +5,11 @@
 #include <system_error>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "atlas/diagnostics.hpp"
+#include "atlas/png_file.hpp"
 #include "atlas/staged_path.hpp"
 #include "atlas/video_writer.hpp"
 
@@ -131,19 +131,15 @@ PreviewResult write_preview(const atlas::LoadedAtlas& a, const fs::path& video, 
                 cv::FONT_HERSHEY_SIMPLEX, 0.5 * scale, cv::Scalar(230, 230, 230), 1, cv::LINE_AA);
   }
   result.contact_sheet = contact_sheet_path_for(video);
-  bool ok = false;
-  try {
-    ok = cv::imwrite(result.contact_sheet.string(), sheet);
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
-  if (!ok) {
+  const std::string problem = write_png_file(result.contact_sheet, sheet);
+  if (!problem.empty()) {
     // The preview and its sheet are one output: neither half a sheet nor a video without one may
     // look finished after a failed run.
     std::error_code ec;
     fs::remove(result.contact_sheet, ec);
     if (!result.video.empty()) fs::remove(result.video, ec);
-    fail_io(result.contact_sheet.string(), "cannot write the contact sheet", "check free space and permissions");
+    fail_io(result.contact_sheet.string(), "cannot write the contact sheet: " + problem,
+            "check free space and permissions");
   }
   return result;
 }

@@ -1,6 +1,5 @@
 #include "player/app/frame_output.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -9,6 +8,7 @@
 #include <string>
 
 #include "atlas/diagnostics.hpp"
+#include "atlas/png_file.hpp"
 #include "atlas/staged_path.hpp"
 #include "atlas/video_writer.hpp"
 
@@ -90,13 +90,9 @@ void FrameOutput::write(const std::vector<std::uint8_t>& rgba) {
   } else {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%05d.png", frames_);
-    bool ok = false;
-    try {
-      ok = cv::imwrite((staged_->temp() / name).string(), bgr);
-    } catch (const cv::Exception&) {
-      ok = false;
-    }
-    if (!ok) fail_io((path_ / name).string(), "cannot write the PNG (disk full?)", "free space or choose another --out");
+    const std::string problem = write_png_file(staged_->temp() / name, bgr);
+    if (!problem.empty())
+      fail_io((path_ / name).string(), "cannot write the PNG: " + problem, "free space or choose another --out");
   }
   ++frames_;
 }

@@ -372,6 +372,9 @@ TEST_CASE("out DIR is staged: a full disk is exit 3 and leaves no frames", "[e2e
   INFO(r.err);
   CHECK(r.exit_code == 3);
   CHECK(r.err.find((disk / "frames").string()) != std::string::npos);
+  CHECK(r.err.find("No space left on device") != std::string::npos);
+  CHECK(r.err.find("libpng") == std::string::npos);
+  CHECK(line_count(r.err) == 1);
   CHECK_FALSE(fs::exists(disk / "frames"));
   CHECK(disk.entries() == 0);
 }
@@ -430,7 +433,8 @@ TEST_CASE("SIGTERM while the player loads an atlas exits 130 within a second", "
   const auto started = std::chrono::steady_clock::now();
   const pid_t pid = np::test::spawn_silenced(args, 2);
   REQUIRE(pid > 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  REQUIRE(np::test::wait_for_handler(pid, SIGTERM, 30.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // into the pages' decoding
   const auto killed = std::chrono::steady_clock::now();
   REQUIRE(kill(pid, SIGTERM) == 0);
   int status = 0;

@@ -2,6 +2,7 @@
 // binary: exit codes of DESIGN.md, one-line errors, and no partial atlas left behind.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -247,4 +248,25 @@ TEST_CASE("bake render --preview onto a full disk is exit 3 and leaves no previe
   CHECK_FALSE(fs::exists(disk / "preview.mp4"));
   CHECK_FALSE(fs::exists(disk / "preview.avi"));
   CHECK_FALSE(fs::exists(disk / "preview-contact-sheet.png"));
+  // One line, ours: libpng's own "Write Error" line came first before.
+  CHECK(r.err.find("libpng") == std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+}
+
+TEST_CASE("bake render onto a full disk is exit 3 naming the page, and leaves no atlas", "[e2e][render][disk]") {
+  np::test::TempDir dir("render-full-atlas");
+  const fs::path clip = write_small_clip(dir);
+  const np::test::SmallDisk disk(dir / "disk", 16 * 1024);
+  if (!disk.mounted()) {
+    WARN("cannot mount a tmpfs here; the full-disk test is skipped");
+    return;
+  }
+  const auto r = run_command({bake(), "render", clip.string(), "-o", (disk / "atlas").string(), "--progress", "none"});
+  INFO(r.err);
+  CHECK(r.exit_code == 3);
+  CHECK(r.err.find(".png: error: cannot write the page image: No space left on device") != std::string::npos);
+  CHECK(r.err.find("libpng") == std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK_FALSE(fs::exists(disk / "atlas"));
+  CHECK(disk.entries() == 0);
 }
