@@ -25,4 +25,9 @@ CommandResult run_command(const std::vector<std::string>& argv, double timeout_s
 /// to /dev/null, for tests that signal a running program; returns its pid (-1 on failure).
 int spawn_silenced(const std::vector<std::string>& argv, int silenced);
 
+/// Waits at most `timeout_s` until process `pid` catches `signal` (Linux: its SigCgt mask in
+/// /proc), so a test signals a program that has started, not one still loading its libraries on
+/// a busy machine. Returns whether it does.
+bool wait_for_handler(int pid, int signal, double timeout_s);
+
 }  // namespace np::test
