@@ -4,7 +4,9 @@
 // a full player run instead (tests/soak/soak-player).
 //
 //   np_soak_model [--frames N] [--seed S] [--config KIOSK.yaml] [--grid POINTS]
-//                 [--surface cylinder|ellipsoid] [--rss-every N] [--warmup N]
+//                 [--surface cylinder|ellipsoid] [--rss-every N] [--warmup N] [--hostile 1]
+//                 [--slow-us US]
+// --hostile 1: resets every 2 s, the controller gone every 5 s, flips and 8 g shakes far more often.
 //   np_soak_model --trace FILE [--frames N] [--seed S]
 
 #include <cstdio>
@@ -28,8 +30,21 @@ struct Args {
   std::string trace;
   std::string config;
   std::string surface;
-  int grid = 0;  ///< 0: the config's
+  int grid = 0;      ///< 0: the config's
+  long slow_us = 0;  ///< > 0: print the model's stage times of every step slower than this
 };
+
+/// Prints one slow step's stage times on stderr.
+void print_slow_step(long frame, const app::FrameDriver& driver, long slow_us) {
+  const food::Stats& st = driver.stats();
+  if (st.total_s * 1e6 < static_cast<double>(slow_us)) return;
+  std::fprintf(stderr, "slow frame %ld: total %.0f us", frame, st.total_s * 1e6);
+  for (int k = 0; k < static_cast<int>(food::Stage::kCount); ++k) {
+    std::fprintf(stderr, " %s %.0f", food::stage_name(static_cast<food::Stage>(k)),
+                 st.stage_s[static_cast<std::size_t>(k)] * 1e6);
+  }
+  std::fprintf(stderr, " collapse %d slope %.2f\n", st.collapse_active ? 1 : 0, st.max_slope);
+}
 
 bool parse_long(const char* s, long lo, long& out) {
   char* end = nullptr;
@@ -37,6 +52,14 @@ bool parse_long(const char* s, long lo, long& out) {
   if (end == s || *end != '\0' || v < lo) return false;
   out = v;
   return true;
+}
+
+void make_hostile(soak::VisitorSettings& v) {
+  v.reset_mean_s = 2.0;
+  v.replug_mean_s = 5.0;
+  v.flip_probability = 0.3;
+  v.max_shake_m_s2 = 80.0;
+  v.episode_max_s = 2.0;
 }
 
 /// Flags with a text value; false for an unknown one.
@@ -69,6 +92,8 @@ bool parse_args(int argc, char** argv, Args& a) {
     else if (flag == "--grid" && v >= 3 && v <= 1024) a.grid = static_cast<int>(v);
     else if (flag == "--rss-every" && v > 0) a.soak.rss_every = v;
     else if (flag == "--warmup") a.soak.warmup_frames = v;
+    else if (flag == "--hostile" && v == 1) make_hostile(a.soak.visitor);
+    else if (flag == "--slow-us") a.slow_us = v;
     else return false;
   }
   return true;
@@ -119,7 +144,7 @@ int main(int argc, char** argv) {
   Args a;
   if (!parse_args(argc, argv, a)) {
     std::cerr << "usage: np_soak_model [--frames N] [--seed S] [--grid 3..1024] [--rss-every N] [--warmup N]"
-                 " [--config FILE] [--surface cylinder|ellipsoid] [--trace FILE]\n";
+                 " [--config FILE] [--surface cylinder|ellipsoid] [--hostile 1] [--slow-us US] [--trace FILE]\n";
     return 2;
   }
   try {
@@ -130,7 +155,11 @@ int main(int argc, char** argv) {
     return to_int(e.code());
   }
   a.soak.warmup_frames = std::min(a.soak.warmup_frames, a.soak.frames / 2);
-  const soak::SoakReport r = soak::run_soak(a.soak);
+  soak::FrameHook hook;
+  if (a.slow_us > 0) {
+    hook = [&a](long frame, app::FrameDriver& driver) { print_slow_step(frame, driver, a.slow_us); };
+  }
+  const soak::SoakReport r = soak::run_soak(a.soak, hook);
   print_report(r);
   const std::string failed = soak::failures(r, a.soak);
   std::fflush(stdout);
