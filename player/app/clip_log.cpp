@@ -1,5 +1,6 @@
 #include "player/app/clip_log.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <numeric>
 #include <ostream>
@@ -7,13 +8,25 @@
 namespace np::app {
 
 ClipLog::ClipLog(std::vector<std::string> clip_names) : names_(std::move(clip_names)), played_s_(names_.size(), 0.0) {
-  switches_.reserve(4096);
+  switches_.reserve(kMaxListed);
 }
 
 void ClipLog::add(const food::Stats& stats, double dt_s) {
   if (stats.clip >= 0 && stats.clip < static_cast<int>(played_s_.size()))
     played_s_[static_cast<std::size_t>(stats.clip)] += dt_s;
-  if (stats.switched) switches_.push_back(stats.switch_event);
+  if (!stats.switched) return;
+  if (switches_.size() < kMaxListed) switches_.push_back(stats.switch_event);
+  else switches_[static_cast<std::size_t>(switch_count_) % kMaxListed] = stats.switch_event;
+  ++switch_count_;
+}
+
+std::vector<food::SwitchEvent> ClipLog::listed_switches() const {
+  std::vector<food::SwitchEvent> out(switches_);
+  if (switches_.size() == kMaxListed) {
+    const auto oldest = static_cast<std::ptrdiff_t>(static_cast<std::size_t>(switch_count_) % kMaxListed);
+    std::rotate(out.begin(), out.begin() + oldest, out.end());
+  }
+  return out;
 }
 
 const std::string& ClipLog::name(int clip) const {
@@ -32,8 +45,9 @@ std::string ClipLog::describe(const food::SwitchEvent& e) const {
 }
 
 void ClipLog::print(std::ostream& os) const {
-  os << "switches " << switches_.size() << '\n';
-  for (const food::SwitchEvent& e : switches_) os << "switch " << describe(e) << '\n';
+  os << "switches " << switch_count_ << '\n';
+  if (switch_count_ > static_cast<long>(kMaxListed)) os << "(the last " << kMaxListed << " listed)\n";
+  for (const food::SwitchEvent& e : listed_switches()) os << "switch " << describe(e) << '\n';
   const double total = std::accumulate(played_s_.begin(), played_s_.end(), 0.0);
   char line[160];
   for (std::size_t k = 0; k < names_.size(); ++k) {

@@ -14,7 +14,7 @@ add_executable(np_soak_model soak_player_model.cpp)
 target_link_libraries(np_soak_model PRIVATE np_soak np_warnings)
 
 if(NP_BUILD_TESTS)
-  np_add_test(np_soak_tests SOURCES soak_test.cpp controller_replug_test.cpp LIBS np_soak)
+  np_add_test(np_soak_tests SOURCES soak_test.cpp controller_replug_test.cpp clip_log_test.cpp LIBS np_soak)
   # Seconds, not minutes: every check of the long soak over 20,000 frames, through the program's exit code.
   add_test(NAME soak_model_short COMMAND np_soak_model --frames 20000 --warmup 5000 --rss-every 1000 --seed 7)
   set_tests_properties(soak_model_short PROPERTIES TIMEOUT 300 LABELS np_soak_tests)
