@@ -65,7 +65,8 @@ class Reader {
     c.seed = h5::read_attr_uint(f, "seed").value_or(0);
     if (!h5::read_attr_uint(f, "seed")) fail("/", "root attribute 'seed' is missing or not an integer", "bake it again");
     c.fps = number_attr(f, "/", "fps");
-    if (!(c.fps > 0.0) || !std::isfinite(c.fps)) fail("/", "root attribute 'fps' must be finite and > 0", "bake it again");
+    if (!(c.fps > 0.0) || !std::isfinite(c.fps))
+      fail("/", "root attribute 'fps' must be finite and > 0", "bake it again");
     h5::Id pan = h5::group(H5Lexists(f, "pan", H5P_DEFAULT) > 0 ? H5Gopen2(f, "/pan", H5P_DEFAULT) : -1);
     if (!pan) fail("/pan", "group is missing", "bake the clip again with this version of bake");
     c.pan_radius_m = number_attr(pan.get(), "/pan", "radius_m");

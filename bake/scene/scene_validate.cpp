@@ -226,15 +226,21 @@ class Checker {
                         double turn) {
     const std::string when = " at t = " + num(t) + " s";
     if (speed > kMaxPanSpeed_m_s) {
-      return report(key, what + " moves the pan at " + num(speed) + " m/s" + when + ", faster than " +
-                             num(kMaxPanSpeed_m_s) + " m/s", "lower the amplitude or the frequency, or slow the keys");
+      return report(
+          key,
+          what + " moves the pan at " + num(speed) + " m/s" + when + ", faster than " + num(kMaxPanSpeed_m_s) + " m/s",
+          "lower the amplitude or the frequency, or slow the keys");
     }
     if (tilt > kMaxPanTilt_rad) {
-      return report(key, what + " tilts the pan " + num(tilt / kDeg) + " deg" + when + ", more than " +
-                             num(kMaxPanTilt_rad / kDeg) + " deg", "use smaller tilts");
+      return report(key,
+                    what + " tilts the pan " + num(tilt / kDeg) + " deg" + when + ", more than " +
+                        num(kMaxPanTilt_rad / kDeg) + " deg",
+                    "use smaller tilts");
     }
-    report(key, what + " turns the pan at " + num(turn) + " rad/s" + when + ", faster than " +
-                    num(kMaxPanTurn_rad_s) + " rad/s", "lower the tilt amplitude or the frequency");
+    report(key,
+           what + " turns the pan at " + num(turn) + " rad/s" + when + ", faster than " + num(kMaxPanTurn_rad_s) +
+               " rad/s",
+           "lower the tilt amplitude or the frequency");
   }
 };
 

@@ -44,8 +44,14 @@ void put_attr(hid_t obj, const char* name, Kind kind, double number, const std::
 }
 
 double special_number(FuzzedDataProvider& in) {
-  constexpr double kSpecial[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
-                                 -std::numeric_limits<double>::infinity(), 0.0, -1.0, 1e300, -1e300, 2.5,
+  constexpr double kSpecial[] = {std::numeric_limits<double>::quiet_NaN(),
+                                 std::numeric_limits<double>::infinity(),
+                                 -std::numeric_limits<double>::infinity(),
+                                 0.0,
+                                 -1.0,
+                                 1e300,
+                                 -1e300,
+                                 2.5,
                                  static_cast<double>(std::numeric_limits<std::int32_t>::max())};
   return in.PickValueInArray(kSpecial);
 }
@@ -210,9 +216,8 @@ void check_accepted(const np::clip::Clip& c) {
   const auto P = static_cast<std::size_t>(c.mass_count());
   const auto S = static_cast<std::size_t>(c.strand_count());
   if (c.positions.size() != F * P * 3 || c.centroid.size() != F * 3 || c.tools.size() % (F * 3 + (F == 0)) != 0 ||
-      c.diameter_m.size() != S || (!c.pan_pose.empty() && c.pan_pose.size() != F * 7) ||
-      c.stats.contacts.size() != F || c.stats.kinetic_energy.size() != F || c.stats.max_strain.size() != F ||
-      c.stats.interpenetrations.size() != F) {
+      c.diameter_m.size() != S || (!c.pan_pose.empty() && c.pan_pose.size() != F * 7) || c.stats.contacts.size() != F ||
+      c.stats.kinetic_energy.size() != F || c.stats.max_strain.size() != F || c.stats.interpenetrations.size() != F) {
     np::fuzz::broken("accepted clip's arrays disagree in size", std::to_string(F));
   }
   if (!all_finite(c.time_s) || !all_finite(c.positions) || !all_finite(c.tools) || !all_finite(c.centroid) ||
