@@ -3,6 +3,17 @@
 #include <ostream>
 
 namespace np {
+namespace {
+
+// Key paths are built from the input's own keys; a line must stay readable whatever they hold.
+constexpr std::size_t kMaxKeyChars = 120;
+
+std::string capped(const std::string& text, std::size_t max_chars) {
+  if (text.size() <= max_chars) return text;
+  return text.substr(0, max_chars - 3) + "...";
+}
+
+}  // namespace
 
 std::string format(const Diagnostic& d) {
   std::string out;
@@ -15,12 +26,14 @@ std::string format(const Diagnostic& d) {
     out += ": ";
   }
   out += "error: ";
-  if (!d.key.empty()) out += d.key + ": ";
+  if (!d.key.empty()) out += capped(d.key, kMaxKeyChars) + ": ";
   out += d.message;
   if (!d.fix.empty()) out += " (fix: " + d.fix + ")";
-  // One line, always: a message built from user text must not break the format.
+  // One line of text, always: a message built from user text (or a library's message quoting a
+  // byte of a binary file) must not break the format or the terminal.
   for (char& c : out) {
-    if (c == '\n' || c == '\r') c = ' ';
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+    else if ((c >= 0 && c < 0x20) || c == 0x7f) c = '?';
   }
   return out;
 }

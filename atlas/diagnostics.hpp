@@ -32,6 +32,13 @@ class Diagnostics {
  public:
   /// Appends one problem.
   void add(Diagnostic d) { items_.push_back(std::move(d)); }
+  /// Gives `fix` to the problems from index `first` on that name none: a reader's checks say what
+  /// is wrong, and its caller knows the one remedy they share (e.g. rebake the file).
+  void default_fix(std::size_t first, const std::string& fix) {
+    for (std::size_t i = first; i < items_.size(); ++i) {
+      if (items_[i].fix.empty()) items_[i].fix = fix;
+    }
+  }
   /// True when nothing was reported.
   bool empty() const { return items_.empty(); }
   /// Number of problems reported.

@@ -13,11 +13,14 @@ using nlohmann::json;
 namespace np::atlas {
 namespace {
 
+// The remedy for an atlas.json that a check refuses: the file is written by bake, not by hand.
+constexpr const char* kRebakeFix = "rebake the atlas with 'bake render'";
+
 /// The atlas reader's JsonReader: a missing key means the atlas was not written by 'bake render'.
 class Reader : public JsonReader {
  public:
   Reader(const json& j, std::string path, const std::string& file, Diagnostics& diag)
-      : JsonReader(j, std::move(path), file, diag, "rebake the atlas with 'bake render'") {}
+      : JsonReader(j, std::move(path), file, diag, kRebakeFix) {}
 };
 
 void read_pages(const json* arr, const std::string& file, Manifest& m, Diagnostics& diag) {
@@ -74,8 +77,10 @@ void read_loop(const json* loop, const std::string& file, Manifest& m, Diagnosti
   // Bounded before reading, so a huge list costs no second copy (frame_count is read first).
   const auto max_transitions = static_cast<std::size_t>(kMaxTransitionsPerFrame) * static_cast<std::size_t>(m.frame_count);
   if (arr->size() > max_transitions) {
-    r.report("transitions", std::to_string(arr->size()) + " transitions exceed the limit of " +
-                                std::to_string(kMaxTransitionsPerFrame) + " per frame", "rebake the atlas with 'bake render'");
+    r.report("transitions",
+             std::to_string(arr->size()) + " transitions exceed the limit of " +
+                 std::to_string(kMaxTransitionsPerFrame) + " per frame",
+             kRebakeFix);
     return;
   }
   m.transitions.reserve(arr->size());
@@ -321,12 +326,12 @@ std::optional<Manifest> read_manifest(const fs::path& path, Diagnostics& diag) {
   const std::optional<std::string> text =
       read_bounded(file_path, kMaxManifestBytes, "the manifest", "pass a directory written by 'bake render', which ends with atlas.json", diag);
   if (!text) return std::nullopt;
-  const std::optional<json> j = parse_json(*text, file, "rebake the atlas with 'bake render'", diag);
+  const std::optional<json> j = parse_json(*text, file, kRebakeFix, diag);
   if (!j) return std::nullopt;
   const std::size_t before = diag.size();
   Manifest m = from_json(*j, file, diag);
-  if (diag.size() != before) return std::nullopt;
-  validate_files(m, dir, file, diag);
+  if (diag.size() == before) validate_files(m, dir, file, diag);
+  diag.default_fix(before, kRebakeFix);
   if (diag.size() != before) return std::nullopt;
   return m;
 }

@@ -37,10 +37,16 @@ struct BoundsError {
 
 // Walks the parser's events before any node is built: aliases are refused (a few nested ones
 // expand a 300-byte file into gigabytes when the tree is walked), and so is nesting deeper than
-// kMaxDepth (the parser and every reader recurse per level).
+// kMaxDepth (the parser and every reader recurse per level), and a second document (`---`), which
+// YAML::Load would drop without a word.
 class BoundsPass : public YAML::EventHandler {
  public:
-  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1) {
+      throw BoundsError{mark, "a second YAML document ('---') follows the first",
+                        "one document per file: remove the '---' line and merge or delete what follows"};
+    }
+  }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
   void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
@@ -64,13 +70,15 @@ class BoundsPass : public YAML::EventHandler {
     }
   }
   int depth_ = 0;
+  int documents_ = 0;
 };
 
 void check_bounds(const std::string& text) {
   std::istringstream in(text);
   YAML::Parser parser(in);
   BoundsPass pass;
-  parser.HandleNextDocument(pass);
+  while (parser.HandleNextDocument(pass)) {
+  }
 }
 
 std::optional<Document> parse(std::string text, const std::string& name, Diagnostics& diag) {
@@ -86,13 +94,14 @@ std::optional<Document> parse(std::string text, const std::string& name, Diagnos
     doc.root = YAML::Load(doc.text);
     if (doc.root.IsNull()) {
       diag.add({name, 0, 0, "", "the file is empty (or holds only comments)",
-                "check the path; the file needs its top-level keys, such as 'scene:'"});
+                "check the path; a settings file holds top-level keys, such as a scene's 'scene:' or a kiosk config's "
+                "'display:'"});
       return std::nullopt;
     }
     if (!doc.root.IsMap()) {
       diag.add({name, doc.root.Mark().line + 1, doc.root.Mark().column + 1, "",
                 std::string("the top level is ") + type_name(doc.root) + ", not a mapping",
-                "start the file with top-level keys such as 'scene:'"});
+                "start the file with its top-level keys, such as a scene's 'scene:'"});
       return std::nullopt;
     }
     return doc;
@@ -195,7 +204,7 @@ double MapReader::number(const std::string& key, double fallback, Range range) {
     }
   }
   if (!ok || !std::isfinite(v)) {
-    diag_.add(at(n, key, "expected a number, got " + (n.IsScalar() ? "'" + n.Scalar() + "'" : type_name(n)),
+    diag_.add(at(n, key, "expected a number, got " + (n.IsScalar() ? "'" + echo(n.Scalar()) + "'" : type_name(n)),
                  "write a plain number such as " + number_text(fallback)));
     return fallback;
   }
@@ -228,7 +237,7 @@ std::int64_t MapReader::integer(const std::string& key, std::int64_t fallback, s
     }
   }
   if (!ok) {
-    diag_.add(at(n, key, "expected an integer, got " + (n.IsScalar() ? "'" + n.Scalar() + "'" : type_name(n)),
+    diag_.add(at(n, key, "expected an integer, got " + (n.IsScalar() ? "'" + echo(n.Scalar()) + "'" : type_name(n)),
                  "write a whole number such as " + std::to_string(fallback)));
     return fallback;
   }
@@ -267,7 +276,7 @@ std::string MapReader::choice(const std::string& key, const std::string& fallbac
   if (std::find(allowed.begin(), allowed.end(), v) != allowed.end()) return v;
   std::string list;
   for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-  diag_.add(at(lookup(key), key, "unknown value '" + v + "'", "use one of: " + list));
+  diag_.add(at(lookup(key), key, "unknown value '" + echo(v) + "'", "use one of: " + list));
   return fallback;
 }
 

@@ -152,6 +152,26 @@ TEST_CASE("an empty or comment-only file is an error naming it", "[yaml][bounds]
   }
 }
 
+TEST_CASE("a second document is refused at its '---', not dropped", "[yaml][bounds]") {
+  Loaded l("a: 1\n---\na: 2\n");
+  CHECK_FALSE(l.doc);
+  REQUIRE(l.diag.size() == 1);
+  CHECK(first_line(l.diag).find("t.yaml:2:1: error: a second YAML document") == 0);
+  Loaded one("---\na: 1\n...\n");  // one document, with its markers
+  CHECK(one.doc);
+  CHECK(one.diag.empty());
+}
+
+TEST_CASE("a long value is quoted cut short in its error", "[yaml][bounds]") {
+  Loaded l("a: " + std::string(100000, '7') + "\n");
+  REQUIRE(l.doc);
+  np::yaml::MapReader r(l.doc->root, "t.yaml", "", l.diag);
+  r.number("a", 1.0, np::yaml::Range::positive());
+  REQUIRE(l.diag.size() == 1);
+  CHECK(first_line(l.diag).size() < 200);
+  CHECK(first_line(l.diag).find("got '7777777777777777777777777777777777777...'") != std::string::npos);
+}
+
 TEST_CASE("a file over 1 MiB, or not a regular file, is refused without reading it all", "[yaml][bounds]") {
   Loaded big("a: 1\n" + std::string(np::yaml::kMaxBytes, '#'));
   REQUIRE(big.diag.size() == 1);

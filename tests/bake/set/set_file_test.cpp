@@ -169,8 +169,10 @@ TEST_CASE("set file: an empty or comment-only file is an error naming the file",
                           ": error: the set file is empty (or only comments) (fix: write a set: 'name:' and 'clips:'; "
                           "see docs/set-format.md)";
   CHECK(d.first("{}\n") == msg);
-  const std::string empty = d.file() + ": error: the file is empty (or holds only comments) (fix: check the path; the "
-                                       "file needs its top-level keys, such as 'scene:')";
+  const std::string empty =
+      d.file() +
+      ": error: the file is empty (or holds only comments) (fix: check the path; a "
+      "settings file holds top-level keys, such as a scene's 'scene:' or a kiosk config's 'display:')";
   CHECK(d.first("") == empty);
   CHECK(d.first("# a set, some day\n\n# more\n") == empty);
 }
