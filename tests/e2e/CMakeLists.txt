@@ -32,3 +32,13 @@ if(TARGET player)
     LIBS np_player_test_fixtures opencv_core opencv_imgcodecs opencv_videoio)
   add_dependencies(np_e2e_player_tests player)
 endif()
+
+# The bad-input corpus (tests/bad-inputs/): every reader of outside input, both programs.
+if(TARGET player)
+  add_library(np_bad_inputs STATIC bad_inputs.cpp)
+  target_link_libraries(np_bad_inputs PUBLIC np_test_support PRIVATE np_player_test_fixtures np_warnings)
+  np_add_test(np_e2e_bad_input_tests
+    SOURCES bad_inputs_test.cpp
+    LIBS np_bad_inputs)
+  add_dependencies(np_e2e_bad_input_tests bake player)
+endif()

@@ -13,6 +13,8 @@ struct CommandResult {
   int exit_code = -1;   ///< the exit status, or 128 + signal number if it was killed
   std::string out;      ///< everything it wrote to stdout
   std::string err;      ///< everything it wrote to stderr
+  double wall_s = 0.0;  ///< from start to exit
+  long peak_rss_kib = 0;  ///< its peak resident memory (getrusage's ru_maxrss)
 };
 
 /// Runs `argv[0]` with `argv` (no shell), stdin from /dev/null, and waits at most `timeout_s`

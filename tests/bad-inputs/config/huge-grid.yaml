@@ -1,0 +1,2 @@
+model:
+  pan: {grid_points_across: 1024}

@@ -1,0 +1,1 @@
+display: {width_px: 8192, height_px: 8192}

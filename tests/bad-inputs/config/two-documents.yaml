@@ -1,0 +1,3 @@
+display: {fps: 60}
+---
+display: {fps: 30}

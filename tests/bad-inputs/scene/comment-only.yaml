@@ -1,0 +1,3 @@
+# a scene file with nothing but comments
+
+# frames: 20

@@ -1,0 +1,2 @@
+scene:
+  duration_s: .nan

@@ -1,0 +1,2 @@
+noodles:
+  count: 100000000

@@ -1,0 +1,5 @@
+scene:
+  duration_s: 2
+---
+scene:
+  duration_s: 3

@@ -1,0 +1,2 @@
+duration_s: 2
+noodles: {count: [1, 2

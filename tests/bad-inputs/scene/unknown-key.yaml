@@ -1,0 +1,3 @@
+scene:
+  duration_s: 2
+  duratoin_s: 3

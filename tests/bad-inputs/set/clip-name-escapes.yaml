@@ -1,0 +1,3 @@
+name: s
+clips:
+  - {name: ../../etc, scene: ../scene/empty.yaml, motion: {kind: rest}}

@@ -1,0 +1,3 @@
+name: s
+clips:
+  - {name: a, scene: ../scene/missing.yaml, motion: {kind: rest}}
