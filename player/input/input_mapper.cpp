@@ -82,9 +82,7 @@ void InputMapper::push(const InputEvent& e) {
       break;
     }
     case EventKind::kConnected:
-    case EventKind::kDisconnected:
-      on_source(e);
-      break;
+    case EventKind::kDisconnected: on_source(e); break;
   }
 }
 
