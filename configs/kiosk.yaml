@@ -43,6 +43,7 @@ kiosk:
   attract_trace: ../data/traces/stir.trace
   reset_key: r                      # keyboard reset
   reset_button: home                # Wii Remote reset
+  health_interval_s: 60             # one health line on stderr this often, s (0 = never; SIGUSR1 always)
 view:                               # display RGB in [0, 1]
   background: [0.09, 0.10, 0.13]
   food_base: [0.80, 0.62, 0.30]     # the food only when no atlas is loaded

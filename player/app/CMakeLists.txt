@@ -7,6 +7,7 @@ add_library(np_player_app
   data_paths.cpp
   frame_driver.cpp
   frame_output.cpp
+  health.cpp
   player_session.cpp
   session_setup.cpp
   stage_timer.cpp

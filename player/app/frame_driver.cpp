@@ -28,7 +28,10 @@ FrameDriver::FrameDriver(const food::Model& model, const input::MapperSettings& 
 const input::FrameInput& FrameDriver::advance(std::span<const input::InputEvent> events, double now_s, double dt_s) {
   for (const input::InputEvent& e : events) mapper_.push(e);
   input_ = mapper_.end_frame(now_s, dt_s);
-  if (input_.reset) state_ = food::initial_state(model_);
+  if (input_.reset) {
+    state_ = food::initial_state(model_);
+    ++resets_;
+  }
   spatula_ = to_spatula(input_);
   food::step(model_, state_, scratch_, stats_, to_pan_motion(input_, dt_s), spatula_);
   return input_;

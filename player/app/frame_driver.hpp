@@ -32,6 +32,8 @@ class FrameDriver {
   const input::FrameInput& input() const { return input_; }
   const food::SpatulaInput& spatula() const { return spatula_; }
   input::InputMapper& mapper() { return mapper_; }
+  /// Presses of the reset control so far (the health line's `resets`).
+  long resets() const { return resets_; }
 
  private:
   const food::Model& model_;
@@ -41,6 +43,7 @@ class FrameDriver {
   food::Stats stats_;
   input::FrameInput input_;
   food::SpatulaInput spatula_;
+  long resets_ = 0;
 };
 
 }  // namespace np::app

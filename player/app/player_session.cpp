@@ -3,6 +3,7 @@
 #include <SDL.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -16,6 +17,7 @@
 #include "player/app/data_paths.hpp"
 #include "player/app/frame_driver.hpp"
 #include "player/app/frame_output.hpp"
+#include "player/app/health.hpp"
 #include "player/app/player_options.hpp"
 #include "player/app/session_setup.hpp"
 #include "player/app/stage_timer.hpp"
@@ -67,11 +69,41 @@ void require_display() {
   }
 }
 
+/// The preferred input backend's name and whether its device is there, for the health line.
+void describe_input(const Session& s, const input::WiimoteSource* wiimote, const input::SdlInput* sdl,
+                    HealthFigures& f) {
+  if (s.replay) {
+    f.input = "replay";
+    f.connected = true;
+  } else if (wiimote != nullptr) {
+    f.input = "wiimote";
+    f.connected = wiimote->connected();
+  } else if (s.use_controllers && sdl != nullptr) {
+    f.input = "controller";
+    f.connected = sdl->connected();
+  } else {
+    f.input = "keyboard";
+    f.connected = true;
+  }
+}
+
+/// Writes one health line to stderr; `figures` carries what the loop counts itself.
+void print_health(HealthFigures figures, const StageTimer& timer) {
+  const RowSummary frame = timer.summary(Row::kFrame);
+  figures.fps_mean = frame.mean_s > 0.0 ? 1.0 / frame.mean_s : 0.0;
+  figures.fps_p99 = frame.p99_s > 0.0 ? 1.0 / frame.p99_s : 0.0;
+  figures.rss_kib = resident_kib();
+  HealthLine line;
+  format_health_line(figures, line);
+  std::fputs(line.data(), stderr);
+}
+
 }  // namespace
 
 int run_player(const PlayerOptions& options) {
   // From the start: loading a large set takes seconds, and SIGTERM then must still be exit 130.
   install_interrupt_handlers();
+  install_health_signal();              // before loading: SIGUSR1's default action would kill the kiosk
   Session s = set_up_session(options);  // every user error (config, atlas, trace) surfaces here
   throw_if_interrupted("loading");
   SdlGuard sdl;
@@ -144,6 +176,10 @@ int run_player(const PlayerOptions& options) {
   double last_activity_s = 0.0;
   Clock::time_point next_deadline = start;
   bool interrupted = false;
+  // Headless runs count the interval in frame (trace) time so their lines are deterministic; a
+  // live kiosk counts wall time, which is what an operator reading the journal expects.
+  HealthSchedule health(s.app.kiosk.health_interval_s);
+  double attract_s = 0.0;
   long frame = 0;
   for (; s.frames == 0 || frame < s.frames; ++frame) {
     if (interrupt_requested()) {
@@ -237,6 +273,18 @@ int run_player(const PlayerOptions& options) {
     t[static_cast<int>(Row::kPresent)] = seconds_between(t4, t5);
     t[static_cast<int>(Row::kFrame)] = seconds_between(t0, t5);
     timer.add(t);
+    if (attract_on) attract_s += dt;
+    const double health_now_s = options.headless ? input_time_s : seconds_between(start, t5);
+    const bool health_periodic = health.due(health_now_s) && !options.quiet;
+    if (take_health_request() || health_periodic) {
+      HealthFigures hf;
+      hf.uptime_s = health_now_s;
+      hf.frames = frame + 1;
+      describe_input(s, wiimote.get(), sdl_input.get(), hf);
+      hf.resets = driver.resets();
+      hf.attract_s = attract_s;
+      print_health(hf, timer);
+    }
 
     if (output) {
       gl->read_pixels(pixels);

@@ -106,6 +106,7 @@ void read_kiosk(yaml::MapReader r, const std::string& file, KioskConfig& k) {
   k.attract_trace = resolve(file, r.string("attract_trace", ""));
   k.reset_key = r.choice("reset_key", k.reset_key, {"r", "home", "backspace", "return", "f5"});
   k.reset_button = r.choice("reset_button", k.reset_button, {"home", "plus", "minus", "one", "two"});
+  k.health_interval_s = r.number("health_interval_s", k.health_interval_s, yaml::Range::between(0.0, 86400.0));
   r.finish();
 }
 

@@ -13,7 +13,8 @@
 ///       filter: {accel_gain_per_s: 2, accel_only_tau_s: 0.08, gravity_band: 0.12, rest_rate_rad_s: 0.06,
 ///                rest_time_s: 0.5, bias_gain_per_s: 1, yaw_return_per_s: 0.5}
 ///       keyboard: {max_tilt_deg: 30, tilt_rate_deg_s: 90, shake_hz: 3, shake_accel_m_s2: 12}
-///     kiosk: {idle_s: 90, attract_trace: ../data/traces/stir.trace, reset_key: r, reset_button: home}
+///     kiosk: {idle_s: 90, attract_trace: ../data/traces/stir.trace, reset_key: r, reset_button: home,
+///            health_interval_s: 60}
 ///     view: {food_base: [0.8, 0.62, 0.3], background: [...], pan_floor: [...], pan_wall: [...],
 ///            render_scale: 1}
 ///     model: {...}                  # player-model's section
@@ -52,6 +53,9 @@ struct KioskConfig {
   std::filesystem::path attract_trace;  ///< resolved path, empty = no attract mode
   std::string reset_key = "r";          ///< SDL key name that resets the food
   std::string reset_button = "home";    ///< Wii Remote / controller button that resets: home|plus|minus|one|two
+  /// Seconds between health lines on stderr (0 = none; SIGUSR1 still prints one): frame time in
+  /// headless runs, wall time live (docs/player.md, "The health line").
+  double health_interval_s = 60.0;
 };
 
 struct ViewColors {

@@ -33,6 +33,14 @@ if(TARGET player)
   add_dependencies(np_e2e_player_tests player)
 endif()
 
+# The player as a kiosk service (issue 21): the health line and sd_notify.
+if(TARGET player)
+  np_add_test(np_e2e_player_service_tests
+    SOURCES player_service_test.cpp
+    LIBS np_player_test_fixtures)
+  add_dependencies(np_e2e_player_service_tests player)
+endif()
+
 # The bad-input corpus (tests/bad-inputs/): every reader of outside input, both programs.
 if(TARGET player)
   add_library(np_bad_inputs STATIC bad_inputs.cpp)

@@ -11,5 +11,6 @@ np_add_test(np_player_app_tests
     app_config_test.cpp
     frame_driver_test.cpp
     frame_output_test.cpp
+    health_test.cpp
     motion_choice_test.cpp
   LIBS np_player_app np_player_config opencv_core opencv_videoio)
