@@ -67,6 +67,7 @@ if(NP_BUILD_PLAYER)
   pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
   # xwiimote ships no CMake config, only a pkg-config file.
   pkg_check_modules(XWIIMOTE REQUIRED IMPORTED_TARGET libxwiimote)
+  pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)  # sd_notify for the kiosk unit
 endif()
 if(NP_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)

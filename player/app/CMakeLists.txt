@@ -9,6 +9,7 @@ add_library(np_player_app
   frame_output.cpp
   health.cpp
   player_session.cpp
+  service_notify.cpp
   session_setup.cpp
   stage_timer.cpp
 )
@@ -16,7 +17,7 @@ target_include_directories(np_player_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(np_player_app PRIVATE NP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(np_player_app
   PUBLIC np_player_config np_player_input np_player_view np_player_model np_atlas_images
-  PRIVATE SDL2::SDL2 opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio np_warnings)
+  PRIVATE SDL2::SDL2 PkgConfig::SYSTEMD opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio np_warnings)
 
 add_executable(player main.cpp)
 target_link_libraries(player PRIVATE np_player_app CLI11::CLI11 np_warnings)

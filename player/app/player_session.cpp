@@ -19,6 +19,7 @@
 #include "player/app/frame_output.hpp"
 #include "player/app/health.hpp"
 #include "player/app/player_options.hpp"
+#include "player/app/service_notify.hpp"
 #include "player/app/session_setup.hpp"
 #include "player/app/stage_timer.hpp"
 #include "player/input/input_mapper.hpp"
@@ -87,15 +88,20 @@ void describe_input(const Session& s, const input::WiimoteSource* wiimote, const
   }
 }
 
-/// Writes one health line to stderr; `figures` carries what the loop counts itself.
-void print_health(HealthFigures figures, const StageTimer& timer) {
+/// Writes one health line to stderr and as systemd's STATUS=; `figures` carries what the loop counts.
+void print_health(HealthFigures figures, const StageTimer& timer, const ServiceNotifier& notifier) {
   const RowSummary frame = timer.summary(Row::kFrame);
   figures.fps_mean = frame.mean_s > 0.0 ? 1.0 / frame.mean_s : 0.0;
   figures.fps_p99 = frame.p99_s > 0.0 ? 1.0 / frame.p99_s : 0.0;
   figures.rss_kib = resident_kib();
   HealthLine line;
-  format_health_line(figures, line);
+  const std::size_t n = format_health_line(figures, line);
   std::fputs(line.data(), stderr);
+  constexpr std::size_t kPrefix = sizeof("player: health ") - 1;
+  if (n > kPrefix) {
+    line[n - 1] = '\0';  // STATUS= is one line: no newline
+    notifier.status(line.data() + kPrefix);
+  }
 }
 
 }  // namespace
@@ -179,6 +185,10 @@ int run_player(const PlayerOptions& options) {
   // Headless runs count the interval in frame (trace) time so their lines are deterministic; a
   // live kiosk counts wall time, which is what an operator reading the journal expects.
   HealthSchedule health(s.app.kiosk.health_interval_s);
+  // Under systemd (NOTIFY_SOCKET): READY=1 after the first presented frame, then the watchdog.
+  ServiceNotifier notifier;
+  const std::string ready_status = "playing " + (s.clips.name.empty() ? std::string("the atlas") : s.clips.name) +
+                                   " at " + std::to_string(width) + "x" + std::to_string(height);
   double attract_s = 0.0;
   long frame = 0;
   for (; s.frames == 0 || frame < s.frames; ++frame) {
@@ -273,6 +283,7 @@ int run_player(const PlayerOptions& options) {
     t[static_cast<int>(Row::kPresent)] = seconds_between(t4, t5);
     t[static_cast<int>(Row::kFrame)] = seconds_between(t0, t5);
     timer.add(t);
+    notifier.frame_presented(t5, ready_status.c_str());
     if (attract_on) attract_s += dt;
     const double health_now_s = options.headless ? input_time_s : seconds_between(start, t5);
     const bool health_periodic = health.due(health_now_s) && !options.quiet;
@@ -283,7 +294,7 @@ int run_player(const PlayerOptions& options) {
       describe_input(s, wiimote.get(), sdl_input.get(), hf);
       hf.resets = driver.resets();
       hf.attract_s = attract_s;
-      print_health(hf, timer);
+      print_health(hf, timer, notifier);
     }
 
     if (output) {

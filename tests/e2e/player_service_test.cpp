@@ -5,10 +5,14 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/socket.h>
+#include <sys/un.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -121,4 +125,105 @@ TEST_CASE("SIGUSR1 makes a running player print one health line and carry on", "
   CHECK(WIFEXITED(status));
   REQUIRE(lines.size() == 1);
   CHECK(std::regex_match(lines[0], kHealthLine));
+}
+
+namespace {
+
+/// A unix datagram socket bound to `path`, as systemd's NOTIFY_SOCKET is.
+class NotifySocket {
+ public:
+  explicit NotifySocket(const fs::path& path) : path_(path) {
+    fd_ = socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    sockaddr_un addr{};
+    addr.sun_family = AF_UNIX;
+    std::snprintf(addr.sun_path, sizeof addr.sun_path, "%s", path.c_str());
+    bound_ = fd_ >= 0 && bind(fd_, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) == 0;
+  }
+  ~NotifySocket() {
+    if (fd_ >= 0) close(fd_);
+  }
+  NotifySocket(const NotifySocket&) = delete;
+  NotifySocket& operator=(const NotifySocket&) = delete;
+  bool bound() const { return bound_; }
+  /// Every datagram queued so far, in order.
+  std::vector<std::string> drain() const {
+    std::vector<std::string> out;
+    char buf[4096];
+    for (;;) {
+      const ssize_t n = recv(fd_, buf, sizeof buf, MSG_DONTWAIT);
+      if (n < 0) break;
+      out.emplace_back(buf, static_cast<std::size_t>(n));
+    }
+    return out;
+  }
+
+ private:
+  fs::path path_;
+  int fd_ = -1;
+  bool bound_ = false;
+};
+
+long count_with(const std::vector<std::string>& msgs, const std::string& field) {
+  long n = 0;
+  for (const std::string& m : msgs) n += m.find(field) != std::string::npos ? 1 : 0;
+  return n;
+}
+
+std::vector<std::string> headless_args(const fs::path& atlas, int frames) {
+  return {player(),           "--atlas",    atlas.string(), "--input",
+          "replay:" + stir(), "--headless", "--frames",     std::to_string(frames),
+          "--size",           "64x64",      "--quiet"};
+}
+
+}  // namespace
+
+TEST_CASE("under systemd the player sends READY=1, WATCHDOG=1 and STOPPING=1", "[e2e][player][notify]") {
+  np::test::TempDir dir("player-notify");
+  const fs::path atlas = np::test::write_tiny_atlas(dir / "atlas");
+  NotifySocket sock(dir / "notify.sock");
+  REQUIRE(sock.bound());
+  const std::string notify = "NOTIFY_SOCKET=" + (dir / "notify.sock").string();
+  const auto r = run_command(headless_args(atlas, 60), 240.0, {notify, "WATCHDOG_USEC=2000000"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::vector<std::string> msgs = sock.drain();
+  REQUIRE(msgs.size() >= 3);
+  CHECK(msgs.front().find("READY=1") != std::string::npos);
+  CHECK(msgs.front().find("STATUS=") != std::string::npos);
+  CHECK(count_with(msgs, "READY=1") == 1);
+  CHECK(count_with(msgs, "WATCHDOG=1") >= 1);
+  CHECK(msgs.back().find("STOPPING=1") != std::string::npos);
+  // A watchdog for another process (WATCHDOG_PID) is not this one's: readiness only.
+  const auto other = run_command(headless_args(atlas, 20), 240.0, {notify, "WATCHDOG_USEC=2000000", "WATCHDOG_PID=1"});
+  REQUIRE(other.exit_code == 0);
+  const std::vector<std::string> only_ready = sock.drain();
+  CHECK(count_with(only_ready, "READY=1") == 1);
+  CHECK(count_with(only_ready, "WATCHDOG=1") == 0);
+  CHECK(count_with(only_ready, "STOPPING=1") == 1);
+}
+
+TEST_CASE("SIGTERM under systemd: STOPPING=1 and exit 130 within a second", "[e2e][player][notify][signal]") {
+  np::test::TempDir dir("player-notify-term");
+  const fs::path atlas = np::test::write_tiny_atlas(dir / "atlas");
+  NotifySocket sock(dir / "notify.sock");
+  REQUIRE(sock.bound());
+  const std::string notify = "NOTIFY_SOCKET=" + (dir / "notify.sock").string();
+  setenv("NOTIFY_SOCKET", (dir / "notify.sock").c_str(), 1);
+  const pid_t pid = spawn_to_file(headless_args(atlas, 10000000), dir / "stderr.txt");
+  unsetenv("NOTIFY_SOCKET");
+  REQUIRE(pid > 0);
+  std::vector<std::string> msgs;
+  for (int i = 0; i < 300 && count_with(msgs, "READY=1") == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    for (std::string& m : sock.drain()) msgs.push_back(std::move(m));
+  }
+  REQUIRE(count_with(msgs, "READY=1") == 1);
+  const auto killed = std::chrono::steady_clock::now();
+  REQUIRE(kill(pid, SIGTERM) == 0);
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  CHECK(std::chrono::steady_clock::now() - killed < std::chrono::seconds(1));
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);
+  CHECK(count_with(sock.drain(), "STOPPING=1") == 1);
 }
