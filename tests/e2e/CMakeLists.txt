@@ -40,6 +40,15 @@ if(TARGET player)
     LIBS np_player_test_fixtures)
   add_dependencies(np_e2e_player_service_tests player)
 endif()
+# The systemd unit, checked offline with `systemd-analyze verify` against this build's player.
+find_program(NP_SYSTEMD_ANALYZE systemd-analyze)
+if(TARGET player AND NP_SYSTEMD_ANALYZE)
+  add_test(NAME np_e2e_player_unit_verify
+    COMMAND ${CMAKE_COMMAND} -DANALYZE=${NP_SYSTEMD_ANALYZE}
+      -DUNIT=${PROJECT_SOURCE_DIR}/packaging/systemd/noodlepan-player.service
+      -DPLAYER=$<TARGET_FILE:player> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/unit-verify
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/verify_unit.cmake)
+endif()
 
 # The bad-input corpus (tests/bad-inputs/): every reader of outside input, both programs.
 if(TARGET player)
