@@ -32,6 +32,9 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR
 install(FILES man/bake.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT bake)
 if(NP_BUILD_PLAYER)
   install(FILES man/player.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT player)
+  # The kiosk's system unit (docs/player.md, "Running as a service"); /usr/lib/systemd/system
+  # under the package's /usr prefix, where Debian's merged /usr finds units.
+  install(FILES systemd/noodlepan-player.service DESTINATION lib/systemd/system COMPONENT player)
 endif()
 
 if(NP_BUILD_TESTS AND NP_BUILD_PLAYER)

@@ -14,7 +14,8 @@ share=$prefix/share/noodlepan
 for f in bin/bake bin/player share/noodlepan/set/set.json share/noodlepan/atlas/atlas.json \
          share/noodlepan/traces/idle.trace share/noodlepan/configs/kiosk.yaml \
          share/noodlepan/configs/sets/default.yaml share/doc/noodlepan/README.md \
-         share/doc/noodlepan/scene.md share/man/man1/bake.1 share/man/man1/player.1; do
+         share/doc/noodlepan/scene.md share/man/man1/bake.1 share/man/man1/player.1 \
+         lib/systemd/system/noodlepan-player.service; do
   [ -e "$prefix/$f" ] || fail "missing $f"
 done
 [ -z "$(find "$prefix" -name '*.py' -o -name '*bench*' -o -path '*fixtures*')" ] || fail "test or bench files installed"
