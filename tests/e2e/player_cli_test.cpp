@@ -435,15 +435,10 @@ TEST_CASE("SIGTERM while the player loads an atlas exits 130 within a second", "
   REQUIRE(pid > 0);
   REQUIRE(np::test::wait_for_handler(pid, SIGTERM, 30.0));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // into the pages' decoding
-  const auto killed = std::chrono::steady_clock::now();
-  REQUIRE(kill(pid, SIGTERM) == 0);
-  int status = 0;
-  REQUIRE(waitpid(pid, &status, 0) == pid);
-  CHECK(std::chrono::steady_clock::now() - killed < std::chrono::seconds(1));
-  // Before: the default action killed it (143 to a shell).
-  REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 130);
-  INFO("killed after " << std::chrono::duration<double>(killed - started).count() << " s");
+  INFO("signalled after " << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() << " s");
+  const np::test::Reaped r = np::test::signal_and_reap(pid, SIGTERM);
+  CHECK(r.seconds < 1.0);
+  CHECK(r.exit_code == 130);  // before: the default action killed it (143)
 }
 
 TEST_CASE("with no display and no --headless the player exits 1 with a hint", "[e2e][player]") {

@@ -218,12 +218,8 @@ TEST_CASE("SIGTERM under systemd: STOPPING=1 and exit 130 within a second", "[e2
     for (std::string& m : sock.drain()) msgs.push_back(std::move(m));
   }
   REQUIRE(count_with(msgs, "READY=1") == 1);
-  const auto killed = std::chrono::steady_clock::now();
-  REQUIRE(kill(pid, SIGTERM) == 0);
-  int status = 0;
-  REQUIRE(waitpid(pid, &status, 0) == pid);
-  CHECK(std::chrono::steady_clock::now() - killed < std::chrono::seconds(1));
-  REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 130);
+  const np::test::Reaped r = np::test::signal_and_reap(pid, SIGTERM);
+  CHECK(r.seconds < 1.0);
+  CHECK(r.exit_code == 130);
   CHECK(count_with(sock.drain(), "STOPPING=1") == 1);
 }

@@ -215,13 +215,9 @@ TEST_CASE("bake set: SIGTERM mid-set exits 130, and the rerun bakes only the mis
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(30));
-  const auto killed = std::chrono::steady_clock::now();
-  REQUIRE(kill(pid, SIGTERM) == 0);
-  int status = 0;
-  REQUIRE(waitpid(pid, &status, 0) == pid);
-  CHECK(std::chrono::steady_clock::now() - killed < std::chrono::seconds(1));
-  REQUIRE(WIFEXITED(status));
-  REQUIRE(WEXITSTATUS(status) == 130);
+  const np::test::Reaped stopped = np::test::signal_and_reap(pid, SIGTERM);
+  CHECK(stopped.seconds < 1.0);
+  REQUIRE(stopped.exit_code == 130);
   CHECK_FALSE(fs::exists(dir / "out/set.json"));
   CHECK_FALSE(fs::exists(dir / "out/slow/clip.h5"));
   REQUIRE(fs::exists(dir / "out/slow/.clip.h5.partial"));

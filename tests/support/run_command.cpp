@@ -105,4 +105,16 @@ bool wait_for_handler(int pid, int signal, double timeout_s) {
   return false;
 }
 
+Reaped signal_and_reap(int pid, int signal) {
+  const auto sent = std::chrono::steady_clock::now();
+  Reaped r;
+  if (kill(pid, signal) != 0) return r;
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return r;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+  else if (WIFSIGNALED(status)) r.exit_code = 128 + WTERMSIG(status);
+  return r;
+}
+
 }  // namespace np::test

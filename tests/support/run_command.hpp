@@ -32,4 +32,13 @@ int spawn_silenced(const std::vector<std::string>& argv, int silenced);
 /// a busy machine. Returns whether it does.
 bool wait_for_handler(int pid, int signal, double timeout_s);
 
+/// How a signalled process ended.
+struct Reaped {
+  int exit_code = -1;  ///< its exit status, or 128 + signal number if the signal killed it
+  double seconds = 0;  ///< from the signal to its exit
+};
+
+/// Sends `signal` to `pid` (a child of this process) and waits for it to exit.
+Reaped signal_and_reap(int pid, int signal);
+
 }  // namespace np::test
