@@ -27,8 +27,13 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/kiosk.yaml CONTENT "${np_kiosk_
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/kiosk.yaml)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kiosk.yaml DESTINATION ${NP_DATA_INSTALL_DIR}/configs COMPONENT player)
 
+# A kiosk installs the player package alone, so the player's and the kiosk's docs go with it.
+set(NP_PLAYER_DOCS player.md kiosk.md)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT bake)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT bake)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT bake
+        PATTERN player.md EXCLUDE PATTERN kiosk.md EXCLUDE)
+list(TRANSFORM NP_PLAYER_DOCS PREPEND ${PROJECT_SOURCE_DIR}/docs/)
+install(FILES ${NP_PLAYER_DOCS} DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT player)
 install(FILES man/bake.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT bake)
 if(NP_BUILD_PLAYER)
   install(FILES man/player.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT player)
@@ -42,13 +47,22 @@ if(NP_BUILD_TESTS AND NP_BUILD_PLAYER)
            COMMAND ${CMAKE_COMMAND} -E env EGL_PLATFORM=surfaceless
                    bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(packaging.install PROPERTIES TIMEOUT 300)
+  # The packages CPack makes of this tree, each unpacked into a fresh root and run from there.
+  add_test(NAME packaging.deb
+           COMMAND ${CMAKE_COMMAND} -E env EGL_PLATFORM=surfaceless CPACK=${CMAKE_CPACK_COMMAND}
+                   bash ${CMAKE_CURRENT_SOURCE_DIR}/test_deb.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(packaging.deb PROPERTIES TIMEOUT 300 RESOURCE_LOCK packaging)
+  set_tests_properties(packaging.install PROPERTIES RESOURCE_LOCK packaging)
 endif()
 
 # ---- the Debian package: scripts/package runs cpack -G DEB on a release build ----
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME noodlepan)
 set(CPACK_PACKAGE_VENDOR noodlepan)
-set(CPACK_PACKAGE_CONTACT "noodlepan maintainers <noodlepan@localhost>")
+# A site that ships its own build names itself here (cmake -DNP_PACKAGE_CONTACT=...).
+set(NP_PACKAGE_CONTACT "noodlepan maintainers <noodlepan@localhost>"
+    CACHE STRING "The Maintainer field of the Debian packages")
+set(CPACK_PACKAGE_CONTACT "${NP_PACKAGE_CONTACT}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Offline noodle simulation (bake) and a real-time noodle pan kiosk (player)")
 set(CPACK_PACKAGE_DESCRIPTION
     "bake turns a YAML noodle scene into a simulated clip and a looping texture atlas; player plays the atlas on a pan tilted with a Wii Remote, a controller or the keyboard.")

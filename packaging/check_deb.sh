@@ -18,6 +18,7 @@ usr=$tmp/root/usr
 share=$usr/share/noodlepan
 mkdir "$tmp/run" && cd "$tmp/run"
 if [ -x "$usr/bin/player" ]; then
+  [ -f "$usr/share/doc/noodlepan/kiosk.md" ] || fail "the player package lacks docs/kiosk.md"
   EGL_PLATFORM=surfaceless "$usr/bin/player" --headless --frames 1 --size 64x64 -q \
     --input "replay:$share/traces/idle.trace" --out first > player.log 2>&1 || {
     cat player.log; fail "extracted player failed"; }
@@ -30,5 +31,8 @@ if [ -x "$usr/bin/bake" ]; then
     "$usr/bin/bake" validate -q "$scene" || fail "extracted bake validate $scene failed"
   done
   "$usr/bin/bake" --version | grep -q '^bake ' || fail "extracted bake --version"
+  "$usr/bin/bake" run -q --progress none "$share/configs/paper.yaml" -o baked > bake.log 2>&1 || {
+    cat bake.log; fail "extracted bake run of paper.yaml failed"; }
+  [ -s baked/atlas/atlas.json ] && [ -s baked/clip.h5 ] || fail "extracted bake run wrote no clip or atlas"
 fi
 echo "check_deb: $(basename "$deb"): ok"

@@ -38,6 +38,20 @@ for scene in "$share"/configs/*.yaml "$share"/configs/motion/*.yaml; do
   case $scene in */kiosk.yaml) continue ;; esac
   "$prefix/bin/bake" validate -q "$scene" || fail "installed bake validate $scene failed"
 done
+# The installed bake bakes a shipped scene end to end (paper.yaml: a few seconds).
+"$prefix/bin/bake" run -q --progress none "$share/configs/paper.yaml" -o baked > bake.log 2>&1 || {
+  cat bake.log; fail "installed bake run of paper.yaml failed"; }
+for f in baked/clip.h5 baked/atlas/atlas.json baked/preview.mp4; do [ -s "$f" ] || fail "bake run wrote no $f"; done
+
+# With its share directory gone the installed player must fail naming it, not fall back to the
+# source tree it was built from.
+mv "$share" "$share.away"
+if "$prefix/bin/player" --headless --frames 1 --size 64x64 -q > nodata.log 2>&1; then
+  fail "installed player ran with its share directory gone (it read data from elsewhere)"
+fi
+grep -q "$share" nodata.log || { cat nodata.log; fail "the player's error does not name $share"; }
+mv "$share.away" "$share"
+
 "$prefix/bin/bake" info "$share/set" > info.log || fail "installed bake info failed"
 grep -q "5 clips" info.log || { cat info.log; fail "bake info does not see the installed set"; }
 "$prefix/bin/bake" --version | grep -q "^bake " || fail "bake --version"

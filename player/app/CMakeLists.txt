@@ -14,7 +14,10 @@ add_library(np_player_app
   stage_timer.cpp
 )
 target_include_directories(np_player_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(np_player_app PRIVATE NP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# The source tree's data is a fallback for programs run from this build tree only, so an
+# installed player never reads the tree it was built from.
+target_compile_definitions(np_player_app PRIVATE NP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                                                 NP_BUILD_TREE_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(np_player_app
   PUBLIC np_player_config np_player_input np_player_view np_player_model np_atlas_images
   PRIVATE SDL2::SDL2 PkgConfig::SYSTEMD opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio np_warnings)

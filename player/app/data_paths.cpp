@@ -7,6 +7,9 @@
 #ifndef NP_SOURCE_DATA_DIR
 #define NP_SOURCE_DATA_DIR ""
 #endif
+#ifndef NP_BUILD_TREE_DIR
+#define NP_BUILD_TREE_DIR ""
+#endif
 
 namespace np::app {
 namespace {
@@ -17,13 +20,24 @@ std::filesystem::path executable_dir() {
   return ec ? std::filesystem::path() : exe.parent_path();
 }
 
+/// True when `exe_dir` lies inside the build tree this program was compiled in.
+bool in_build_tree(const std::filesystem::path& exe_dir) {
+  if (*NP_BUILD_TREE_DIR == '\0' || exe_dir.empty()) return false;
+  std::error_code ec;
+  const auto tree = std::filesystem::weakly_canonical(NP_BUILD_TREE_DIR, ec);
+  if (ec) return false;
+  const auto rel = std::filesystem::weakly_canonical(exe_dir, ec).lexically_relative(tree);
+  return !ec && !rel.empty() && *rel.begin() != "..";
+}
+
 }  // namespace
 
 std::vector<std::filesystem::path> data_dir_candidates() {
   std::vector<std::filesystem::path> out;
   if (const char* env = std::getenv("NP_DATA_DIR"); env != nullptr && *env != '\0') out.emplace_back(env);
-  if (const auto exe = executable_dir(); !exe.empty()) out.push_back(exe.parent_path() / "share" / "noodlepan");
-  if (*NP_SOURCE_DATA_DIR != '\0') out.emplace_back(NP_SOURCE_DATA_DIR);
+  const auto exe = executable_dir();
+  if (!exe.empty()) out.push_back(exe.parent_path() / "share" / "noodlepan");
+  if (*NP_SOURCE_DATA_DIR != '\0' && in_build_tree(exe)) out.emplace_back(NP_SOURCE_DATA_DIR);
   return out;
 }
 

@@ -2,7 +2,8 @@
 /// \file data_paths.hpp
 /// Finding the shipped data (the default atlas, demo traces) without being told: $NP_DATA_DIR,
 /// then an installed share directory next to the executable (<prefix>/bin/player ->
-/// <prefix>/share/noodlepan), then the source tree this build was configured from.
+/// <prefix>/share/noodlepan), then, for a program run from its build tree only, the source
+/// tree this build was configured from.
 
 #include <filesystem>
 #include <vector>
