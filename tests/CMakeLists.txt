@@ -11,7 +11,7 @@ if(NP_BUILD_TESTS)
   set_tests_properties(pure_core_includes_reports_offender PROPERTIES
                        PASS_REGULAR_EXPRESSION "include_fixture/bad.hpp:4: #include <opencv2/core.hpp>")
   add_subdirectory(support)
-  foreach(dir atlas bake player e2e soak)
+  foreach(dir atlas bake player e2e soak slurm)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
       add_subdirectory(${dir})
     endif()
