@@ -30,7 +30,7 @@ h5::Id create_frames_dataset(hid_t loc, const char* name, hid_t file_type, std::
     chunk.push_back(d == 0 ? 1 : d);
   }
   h5::Id sp = h5::space(H5Screate_simple(static_cast<int>(cur.size()), cur.data(), max.data()));
-  h5::Id dcpl = h5::plist(H5Pcreate(H5P_DATASET_CREATE));
+  h5::Id dcpl = h5::untimed(H5P_DATASET_CREATE);
   H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data());
   if (compress) {
     H5Pset_shuffle(dcpl.get());
@@ -69,7 +69,8 @@ bool truncate_rows(hid_t ds, std::int64_t frames) {
 
 bool write_1d(hid_t loc, const char* name, hid_t file_type, hid_t mem_type, const void* data, hsize_t n) {
   h5::Id sp = h5::space(H5Screate_simple(1, &n, nullptr));
-  h5::Id ds = h5::dataset(H5Dcreate2(loc, name, file_type, sp.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  h5::Id ds = h5::dataset(
+      H5Dcreate2(loc, name, file_type, sp.get(), H5P_DEFAULT, h5::untimed(H5P_DATASET_CREATE).get(), H5P_DEFAULT));
   if (!ds) return false;
   return n == 0 || H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
 }
@@ -81,8 +82,8 @@ bool write_connectivity(hid_t topo, const std::vector<std::int32_t>& offsets, co
   if (masses > 0) {
     const hsize_t d[2] = {offsets.size() - 1, static_cast<hsize_t>(masses)};
     h5::Id sp = h5::space(H5Screate_simple(2, d, nullptr));
-    h5::Id ds = h5::dataset(
-        H5Dcreate2(topo, "connectivity", H5T_STD_I32LE, sp.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    h5::Id ds = h5::dataset(H5Dcreate2(topo, "connectivity", H5T_STD_I32LE, sp.get(), H5P_DEFAULT,
+                                       h5::untimed(H5P_DATASET_CREATE).get(), H5P_DEFAULT));
     return ds && (c.empty() || H5Dwrite(ds.get(), H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.data()) >= 0);
   }
   return write_1d(topo, "connectivity", H5T_STD_I32LE, H5T_NATIVE_INT32, c.data(), c.size());
@@ -157,13 +158,13 @@ struct ClipWriter::Impl {
               h5::write_attr(f, "complete", static_cast<std::int32_t>(0));
     if (!ok) fail_write(path, "/", "cannot write the root attributes");
 
-    h5::Id pan = h5::group(H5Gcreate2(f, "/pan", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    h5::Id pan = h5::group(H5Gcreate2(f, "/pan", H5P_DEFAULT, h5::untimed(H5P_GROUP_CREATE).get(), H5P_DEFAULT));
     if (!pan || !h5::write_attr(pan.get(), "radius_m", h.pan_radius_m) ||
         !h5::write_attr(pan.get(), "wall_height_m", h.wall_height_m)) {
       fail_write(path, "/pan", "cannot write the pan attributes");
     }
 
-    h5::Id topo = h5::group(H5Gcreate2(f, "/topology", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    h5::Id topo = h5::group(H5Gcreate2(f, "/topology", H5P_DEFAULT, h5::untimed(H5P_GROUP_CREATE).get(), H5P_DEFAULT));
     const int strands = static_cast<int>(h.strand_offsets.size()) - 1;
     const std::vector<std::int32_t> connectivity = polyline_connectivity(h.strand_offsets);
     if (!topo ||
@@ -176,8 +177,10 @@ struct ClipWriter::Impl {
       fail_write(path, "/topology", "cannot write the topology");
     }
 
-    h5::Id frames_g = h5::group(H5Gcreate2(f, "/frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
-    h5::Id stats_g = h5::group(H5Gcreate2(f, "/frames/stats", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    h5::Id frames_g =
+        h5::group(H5Gcreate2(f, "/frames", H5P_DEFAULT, h5::untimed(H5P_GROUP_CREATE).get(), H5P_DEFAULT));
+    h5::Id stats_g =
+        h5::group(H5Gcreate2(f, "/frames/stats", H5P_DEFAULT, h5::untimed(H5P_GROUP_CREATE).get(), H5P_DEFAULT));
     if (!frames_g || !stats_g) fail_write(path, "/frames", "cannot create the frame groups");
     const auto P = static_cast<hsize_t>(h.mass_count());
     const auto T = static_cast<hsize_t>(h.tool_count);
@@ -275,9 +278,10 @@ void ClipWriter::write_checkpoint(const Checkpoint& cp) {
                                                    "checkpoint frame count does not match the frames written", ""});
   }
   const hid_t f = m.file.get();
-  h5::Id g = H5Lexists(f, "/checkpoint", H5P_DEFAULT) > 0
-                 ? h5::group(H5Gopen2(f, "/checkpoint", H5P_DEFAULT))
-                 : h5::group(H5Gcreate2(f, "/checkpoint", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  h5::Id g =
+      H5Lexists(f, "/checkpoint", H5P_DEFAULT) > 0
+          ? h5::group(H5Gopen2(f, "/checkpoint", H5P_DEFAULT))
+          : h5::group(H5Gcreate2(f, "/checkpoint", H5P_DEFAULT, h5::untimed(H5P_GROUP_CREATE).get(), H5P_DEFAULT));
   if (!g) fail_write(m.path, "/checkpoint", "cannot create the checkpoint group");
   // Mark the checkpoint invalid while its fields change, so a crash mid-way is never resumed from.
   if (!h5::write_attr(g.get(), "frame_count", static_cast<std::int64_t>(-1))) {
@@ -303,8 +307,8 @@ void ClipWriter::write_checkpoint(const Checkpoint& cp) {
     }
     if (!ds) {
       h5::Id sp = h5::space(H5Screate_simple(rank, d, nullptr));
-      ds = h5::dataset(H5Dcreate2(g.get(), field.name.c_str(), file_type, sp.get(), H5P_DEFAULT, H5P_DEFAULT,
-                                  H5P_DEFAULT));
+      ds = h5::dataset(H5Dcreate2(g.get(), field.name.c_str(), file_type, sp.get(), H5P_DEFAULT,
+                                  h5::untimed(H5P_DATASET_CREATE).get(), H5P_DEFAULT));
     }
     if (!ds || (n > 0 && H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)) {
       fail_write(m.path, "/checkpoint/" + field.name, "cannot write the checkpoint field");
@@ -433,7 +437,8 @@ void ClipWriter::finalize() {
   // /frames/by_index/NNNNNN: one [P, 3] virtual dataset per frame, a plain view of one row of
   // /frames/positions, so XDMF readers that ignore hyperslabs can read each frame directly.
   if (H5Lexists(f, "/frames/by_index", H5P_DEFAULT) > 0) H5Ldelete(f, "/frames/by_index", H5P_DEFAULT);
-  h5::Id g = h5::group(H5Gcreate2(f, "/frames/by_index", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  h5::Id g =
+      h5::group(H5Gcreate2(f, "/frames/by_index", H5P_DEFAULT, h5::untimed(H5P_GROUP_CREATE).get(), H5P_DEFAULT));
   if (!g) fail_write(m.path, "/frames/by_index", "cannot create the per-frame views");
   const hsize_t vdims[2] = {P, 3};
   const hsize_t sdims[3] = {static_cast<hsize_t>(m.frames), P, 3};
@@ -442,7 +447,7 @@ void ClipWriter::finalize() {
   for (std::int64_t i = 0; i < m.frames; ++i) {
     const hsize_t start[3] = {static_cast<hsize_t>(i), 0, 0};
     const hsize_t count[3] = {1, P, 3};
-    h5::Id dcpl = h5::plist(H5Pcreate(H5P_DATASET_CREATE));
+    h5::Id dcpl = h5::untimed(H5P_DATASET_CREATE);
     char name[32];
     std::snprintf(name, sizeof name, "%06lld", static_cast<long long>(i));
     const bool ok = H5Sselect_hyperslab(sspace.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) >= 0 &&

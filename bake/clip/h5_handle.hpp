@@ -55,6 +55,14 @@ inline Id type(hid_t id) { return Id(id, H5Tclose); }
 inline Id plist(hid_t id) { return Id(id, H5Pclose); }
 inline Id attr(hid_t id) { return Id(id, H5Aclose); }
 
+/// A dataset (H5P_DATASET_CREATE) or group (H5P_GROUP_CREATE) creation list that stores no
+/// modification times: a clip's bytes then depend on what it holds, not on when it was baked.
+inline Id untimed(hid_t plist_class) {
+  Id p = plist(H5Pcreate(plist_class));
+  H5Pset_obj_track_times(p.get(), 0);
+  return p;
+}
+
 /// Turns off HDF5's automatic printing of its error stack (once per process); errors are
 /// reported by us, as one line each.
 void silence_errors();

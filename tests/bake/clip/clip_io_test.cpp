@@ -8,6 +8,9 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <chrono>
+#include <iterator>
+#include <thread>
 #include <utility>
 
 #include "atlas/diagnostics.hpp"
@@ -118,6 +121,23 @@ TEST_CASE("write_clip then read_clip gives back every value exactly") {
   REQUIRE(r.mass_count() == 9);
   REQUIRE(r.tool_count() == 2);
   require_equal(c, r);
+}
+
+std::string file_bytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST_CASE("the same clip written a second later is the same bytes (no object times)") {
+  np::test::TempDir dir("clip");
+  const Clip c = make_clip(5);
+  np::clip::write_clip(c, (dir / "a.h5").string());
+  // HDF5 stamps objects with their creation time in seconds unless told not to.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  np::clip::write_clip(c, (dir / "b.h5").string());
+  const std::string a = file_bytes(dir / "a.h5");
+  REQUIRE(a.size() > 1000);
+  CHECK(a == file_bytes(dir / "b.h5"));
 }
 
 TEST_CASE("a clip without tools and without frames round-trips") {
