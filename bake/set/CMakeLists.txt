@@ -5,6 +5,8 @@
 add_library(np_set
   set_bake.cpp
   set_file.cpp
+  sweep.cpp
+  sweep_scene.cpp
 )
 target_include_directories(np_set PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(np_set

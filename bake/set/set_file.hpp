@@ -2,16 +2,19 @@
 /// \file set_file.hpp
 /// The clip-set file (YAML, docs/set-format.md): a set name, its clips (each a scene file, the
 /// render options `bake render` has, and the motion descriptor the player matches) and the
-/// knobs of the cross-clip transition search. Loaded strictly like a scene:
+/// knobs of the cross-clip transition search, and optionally a sweep (bake/set/sweep.hpp) whose
+/// combinations of scene overrides are further clips. Loaded strictly like a scene:
 ///   1. parse     strict YAML; unknown keys, wrong types, out-of-range numbers and motion keys
 ///                that do not apply to the motion's kind are reported at file:line:column;
-///   2. validate  every scene exists and loads (bake/scene), clip names are unique, all clips
-///                share one portion (noodle count, masses per noodle) and one fps, and render
-///                ranges fit the scene's frames.
+///   2. validate  every scene exists and loads (bake/scene; a sweep clip's is generated from the
+///                base scene, its problems reported at the override), clip names are unique, all
+///                clips share one portion (noodle count, masses per noodle) and one fps, and
+///                render ranges fit the scene's frames.
 
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "atlas/diagnostics.hpp"
@@ -19,6 +22,7 @@
 #include "bake/render/set_transitions.hpp"
 #include "bake/scene/scene.hpp"
 #include "bake/scene/source_map.hpp"
+#include "bake/set/sweep.hpp"
 
 namespace np::bake {
 
@@ -34,18 +38,26 @@ struct SetRenderOptions {
 /// One clip of the set.
 struct SetClipSpec {
   std::string name;                  ///< [a-z0-9_-]+, unique; also its directory under OUTDIR
-  std::string scene;                 ///< the scene path as written (relative to the set file)
+  std::string scene;                 ///< the scene path as written (a sweep clip: its base scene)
   std::filesystem::path scene_path;  ///< the scene path resolved against the set file's directory
   SetRenderOptions render;
   atlas::MotionDescriptor motion;
-  std::string where;  ///< key path of this clip in the set file ("clips[2]")
+  std::string where;  ///< key path of this clip in the set file ("clips[2]"; a sweep clip "sweep[3]")
+  /// A sweep clip's scene text: the base scene with `overrides` set (what `bake set` writes to
+  /// OUTDIR/<clip>/scene.yaml and simulates). Empty for the clips of `clips:`, and filled by
+  /// load_set, not parse_set_file (which opens no scene).
+  std::string generated_scene;
+  /// A sweep clip's overrides in name order: (dotted scene key, value as written). Empty otherwise.
+  std::vector<std::pair<std::string, std::string>> overrides;
+  int sweep_point = -1;  ///< index in SetFile::sweep->points; -1 for the clips of `clips:`
 };
 
 /// A parsed set file.
 struct SetFile {
-  std::string file;  ///< path as given (diagnostics name it)
-  std::string name;  ///< the set's name, [a-z0-9_-]+
-  std::vector<SetClipSpec> clips;
+  std::string file;                ///< path as given (diagnostics name it)
+  std::string name;                ///< the set's name, [a-z0-9_-]+
+  std::vector<SetClipSpec> clips;  ///< those of `clips:`, then the sweep's in its order
+  std::optional<SweepSpec> sweep;  ///< the `sweep:` section, if written
   render::SetTransitionOptions transitions;
   SourceMap where;  ///< line:column of every key
 };
@@ -53,7 +65,7 @@ struct SetFile {
 /// A set file with every scene loaded: what `bake set` bakes.
 struct LoadedSet {
   SetFile set;
-  std::vector<Scene> scenes;  ///< one per clip, in order
+  std::vector<Scene> scenes;  ///< one per clip, in order (a sweep clip's: loaded from generated_scene)
   /// Frames each clip's atlas will hold (its render range).
   std::vector<int> atlas_frames;
 };
