@@ -26,6 +26,8 @@
 #include "bake/render/set_transitions.hpp"
 #include "bake/render/sha256.hpp"
 #include "bake/set/set_file.hpp"
+#include "bake/set/set_plan.hpp"
+#include "bake/set/set_state.hpp"
 
 namespace np::bake {
 namespace {
@@ -33,87 +35,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
-
-constexpr const char* kStampFile = "render.json";
-
-enum class Work { kNone, kRender, kSimulate };
-
-/// What one clip needs, decided before any work.
-struct ClipPlan {
-  Work work = Work::kSimulate;
-  bool resume = false;  ///< a partial clip.h5 of the same scene is there
-  long long resume_frame = 0;
-  std::string reason;  ///< why it is (not) baked, for the progress line
-};
-
-/// The render options an atlas was made with, resolved against the scene (render.json).
-json render_stamp(const SetClipSpec& c, const Scene& scene, int frames) {
-  return json{{"first_frame", c.render.first_frame},
-              {"frame_count", frames},
-              {"frame_size_px", c.render.frame_size_px.value_or(scene.render.frame_size_px)},
-              {"supersample", c.render.supersample.value_or(scene.render.supersample)},
-              {"png_compression", c.render.png_compression}};
-}
-
-std::optional<json> read_json(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return std::nullopt;
-  try {
-    return json::parse(in);
-  } catch (const json::exception&) {
-    return std::nullopt;
-  }
-}
-
-/// Looks at a partial clip.h5: resumable when it holds this scene, else it is removed.
-void plan_resume(const fs::path& clip_path, const Scene& scene, ClipPlan& plan) {
-  const fs::path partial = StagedPath::staging_path_for(clip_path);
-  std::error_code ec;
-  if (!fs::exists(partial, ec)) return;
-  try {
-    clip::ClipWriter w = clip::ClipWriter::resume(partial);
-    plan.resume = w.header().scene_yaml == scene.text;
-    plan.resume_frame = w.frame_count();
-    w.close();
-  } catch (const UserError&) {
-    plan.resume = false;
-  }
-  if (!plan.resume) fs::remove(partial, ec);  // another scene's (or a damaged) partial bake
-}
-
-ClipPlan plan_clip(const fs::path& dir, const SetClipSpec& c, const Scene& scene, int frames) {
-  ClipPlan plan;
-  const fs::path clip_path = dir / "clip.h5";
-  std::error_code ec;
-  if (!fs::exists(clip_path, ec)) {
-    plan.reason = "not baked yet";
-  } else {
-    try {
-      plan.work = clip::read_clip(clip_path.string()).scene_yaml == scene.text ? Work::kRender : Work::kSimulate;
-      plan.reason = plan.work == Work::kSimulate ? "the scene changed" : "";
-    } catch (const UserError&) {
-      plan.reason = "clip.h5 is incomplete";
-    }
-  }
-  if (plan.work == Work::kSimulate) {
-    plan_resume(clip_path, scene, plan);
-    return plan;
-  }
-  Diagnostics diag;
-  const std::optional<atlas::Manifest> m = atlas::read_manifest(dir / "atlas", diag);
-  const std::optional<json> stamp = read_json(dir / kStampFile);
-  if (!m) {
-    plan.reason = "no atlas yet";
-  } else if (m->source_sha256 != render::sha256_file(clip_path)) {
-    plan.reason = "the atlas is of another clip.h5";
-  } else if (!stamp || *stamp != render_stamp(c, scene, frames)) {
-    plan.reason = "the render options changed";
-  } else {
-    plan.work = Work::kNone;
-    plan.reason = "complete";
-  }
-  return plan;
-}
 
 /// Clip state lines: one line each on stderr (bar), JSON events on stdout (json), or nothing.
 class Reporter {
@@ -165,15 +86,29 @@ struct SetRun {
   bool interrupted = false;
 };
 
-void write_stamp(const fs::path& dir, const json& stamp) {
-  StagedPath staged(dir / kStampFile);
+void write_text_file(const fs::path& path, const std::string& text, const char* what) {
+  StagedPath staged(path);
   {
     std::ofstream o(staged.temp(), std::ios::binary);
-    o << stamp.dump(1) << '\n';
-    if (!o.flush())
-      fail_io((dir / kStampFile).string(), "cannot write the render stamp", "check free space and permissions");
+    o << text;
+    if (!o.flush()) fail_io(path.string(), std::string("cannot write ") + what, "check free space and permissions");
   }
   staged.commit();
+}
+
+void write_stamp(const fs::path& dir, const json& stamp) {
+  write_text_file(dir / kRenderStampFile, stamp.dump(1) + "\n", "the render stamp");
+}
+
+/// The scene file a clip is simulated from: a sweep's clip gets its generated scene written
+/// beside its outputs (so it can be read and baked by hand), any other clip its own file.
+fs::path scene_file_for(const SetClipSpec& c, const fs::path& dir) {
+  if (c.generated_scene.empty()) return c.scene_path;
+  const fs::path p = dir / "scene.yaml";
+  std::ifstream in(p, std::ios::binary);
+  const std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (old != c.generated_scene) write_text_file(p, c.generated_scene, "the sweep's scene");
+  return p;
 }
 
 /// Simulates (if needed) and renders clip i; false when interrupted.
@@ -189,7 +124,8 @@ bool bake_clip(SetRun& run, std::size_t i) {
         c.name, "simulating",
         plan.resume ? "simulating (resuming at frame " + std::to_string(plan.resume_frame) + ")" : "simulating",
         {{"resume_frame", plan.resume ? plan.resume_frame : 0}, {"threads", run.threads_per_clip}});
-    const int rc = run.simulate(c.scene_path.string(), (dir / "clip.h5").string(), plan.resume, run.threads_per_clip);
+    const int rc =
+        run.simulate(scene_file_for(c, dir).string(), (dir / "clip.h5").string(), plan.resume, run.threads_per_clip);
     if (rc == to_int(ExitCode::kInterrupted)) return false;
     if (rc != to_int(ExitCode::kOk))
       throw UserError(static_cast<ExitCode>(rc), c.where + ": simulating clip '" + c.name + "' failed");
@@ -226,6 +162,18 @@ void fail(SetRun& run, const UserError& e) {
   }
 }
 
+/// Leaves the failed bake's one-line error where `bake set --status` finds it.
+void record_failure(const fs::path& dir, const UserError& e) {
+  ClipRunRecord r =
+      this_process_record(e.code() == ExitCode::kInterrupted ? ClipRunState::kInterrupted : ClipRunState::kFailed);
+  r.error = e.what();
+  r.exit_code = to_int(e.code());
+  try {
+    write_clip_record(dir, r);
+  } catch (const UserError&) {  // a full disk: the error itself still reaches the terminal
+  }
+}
+
 // Clips are taken in set order from a shared counter: which worker bakes a clip changes
 // nothing in its files, so this needs no fixed assignment.
 void worker(SetRun& run) {
@@ -233,17 +181,25 @@ void worker(SetRun& run) {
     const std::size_t i = run.next.fetch_add(1);
     if (i >= run.plans.size() || interrupt_requested()) return;
     if (run.plans[i].work == Work::kNone) continue;
+    const fs::path dir = run.out / run.set.set.clips[i].name;
     try {
+      fs::create_directories(dir);
+      write_clip_record(dir, this_process_record(ClipRunState::kRunning));
       if (!bake_clip(run, i)) {
+        write_clip_record(dir, this_process_record(ClipRunState::kInterrupted));
         const std::lock_guard<std::mutex> lock(run.mu);
         run.interrupted = true;
         return;
       }
+      clear_clip_record(dir);
     } catch (const UserError& e) {
+      record_failure(dir, e);
       fail(run, e);
       return;
     } catch (const std::exception& e) {  // out of memory, say: still one line and the others stop
-      fail(run, UserError(ExitCode::kRuntime, "error: clip '" + run.set.set.clips[i].name + "': " + e.what()));
+      const UserError u(ExitCode::kRuntime, "error: clip '" + run.set.set.clips[i].name + "': " + e.what());
+      record_failure(dir, u);
+      fail(run, u);
       return;
     }
   }
@@ -289,17 +245,6 @@ atlas::SetManifest set_manifest(const LoadedSet& ls, const fs::path& out,
   return m;
 }
 
-LoadedSet load_or_throw(const std::string& file) {
-  Diagnostics diag;
-  std::optional<LoadedSet> ls = load_set(file, diag);
-  if (!ls) {
-    // Every problem, one line each; the last one is thrown so main prints it with the exit code.
-    for (std::size_t i = 0; i + 1 < diag.items().size(); ++i) std::cerr << "bake: " << format(diag.items()[i]) << '\n';
-    throw UserError(ExitCode::kBadInput, diag.items().back());
-  }
-  return std::move(*ls);
-}
-
 /// Bakes the clips that need it, `jobs` at a time; returns false when interrupted.
 bool bake_clips(SetRun& run, int jobs) {
   std::vector<std::thread> pool;
@@ -310,28 +255,135 @@ bool bake_clips(SetRun& run, int jobs) {
   return !run.interrupted && !interrupt_requested();
 }
 
-}  // namespace
-
-int bake_set(const SetBakeOptions& options, const SimulateFn& simulate, std::ostream& summary) {
-  const Clock::time_point t0 = Clock::now();
-  const LoadedSet ls = load_or_throw(options.set_file);
-  const fs::path out = fs::absolute(options.out);
-  std::error_code ec;
-  if (!fs::is_directory(out, ec)) {
-    require_writable_parent(out);
-    fs::create_directories(out, ec);
-    if (ec) fail_io(options.out, "cannot create the output directory: " + ec.message(), "check permissions");
+std::size_t clip_index(const LoadedSet& ls, const std::string& name) {
+  for (std::size_t i = 0; i < ls.set.clips.size(); ++i) {
+    if (ls.set.clips[i].name == name) return i;
   }
-  SetRun run{ls, out, simulate, {}, 1, Reporter(options.progress), {}, {}, {}, false};
+  std::string names;
+  for (const SetClipSpec& c : ls.set.clips) names += (names.empty() ? "" : ", ") + c.name;
+  throw UserError(ExitCode::kBadInput,
+                  Diagnostic{"", 0, 0, "--clip", "the set " + ls.set.file + " has no clip '" + name + "'",
+                             "name one of its clips: " + names});
+}
+
+/// Plans every clip (only `only` when it is not empty); returns how many need work.
+int plan_clips(SetRun& run, const std::string& only) {
+  const LoadedSet& ls = run.set;
+  const std::size_t pick = only.empty() ? 0 : clip_index(ls, only);
   int pending = 0;
   for (std::size_t i = 0; i < ls.set.clips.size(); ++i) {
-    run.plans.push_back(plan_clip(out / ls.set.clips[i].name, ls.set.clips[i], ls.scenes[i], ls.atlas_frames[i]));
+    if (!only.empty() && i != pick) {
+      run.plans.push_back(ClipPlan{Work::kNone, false, false, 0, "not asked for"});
+      continue;
+    }
+    run.plans.push_back(
+        plan_clip(run.out / ls.set.clips[i].name, ls.set.clips[i], ls.scenes[i], ls.atlas_frames[i], true));
     const ClipPlan& p = run.plans.back();
     pending += p.work != Work::kNone ? 1 : 0;
     run.reporter.state(ls.set.clips[i].name, p.work == Work::kNone ? "complete" : "pending",
                        p.work == Work::kNone ? "complete, not baked again" : "to bake (" + p.reason + ")",
                        {{"reason", p.reason}});
   }
+  return pending;
+}
+
+/// The clips that are not complete, as one line for an error ("a (not baked yet), b (...)").
+std::string incomplete_clips(const LoadedSet& ls, const fs::path& out) {
+  std::string text;
+  for (std::size_t i = 0; i < ls.set.clips.size(); ++i) {
+    const SetClipSpec& c = ls.set.clips[i];
+    const ClipPlan p = plan_clip(out / c.name, c, ls.scenes[i], ls.atlas_frames[i], false);
+    if (p.work == Work::kNone) continue;
+    const std::optional<ClipRunRecord> r = read_clip_record(out / c.name);
+    const std::string why = r && r->state == ClipRunState::kFailed ? "failed: " + r->error : p.reason;
+    text += (text.empty() ? "" : "; ") + c.name + " (" + why + ")";
+  }
+  return text;
+}
+
+/// How the clips of a run were baked, for the summary.
+struct BakeFigures {
+  Clock::time_point t0;
+  int pending = 0;  ///< clips baked
+  int jobs = 1;     ///< at a time
+  double bake_s = 0.0;
+};
+
+/// The transitions and set.json, once every clip is complete.
+int finish_set(const LoadedSet& ls, const fs::path& out, const SetBakeOptions& options, Reporter& reporter,
+               const BakeFigures& f, std::ostream& summary) {
+  const Clock::time_point tt = Clock::now();
+  const int threads = options.threads > 0 ? options.threads : all_threads();
+  atlas::SetManifest m = set_manifest(ls, out, cross_transitions(ls, out, threads));
+  const double transitions_s = seconds_since(tt);
+  atlas::write_set_manifest(m, out);
+  reporter.event("done", {{"set", (out / atlas::kSetManifestFile).string()},
+                          {"clips", m.clips.size()},
+                          {"baked", f.pending},
+                          {"transitions", m.transitions.size()},
+                          {"bake_s", f.bake_s},
+                          {"transitions_s", transitions_s},
+                          {"wall_s", seconds_since(f.t0)}});
+  if (!options.quiet && options.progress != ProgressMode::kJson) {
+    summary << "bake: wrote " << (out / atlas::kSetManifestFile).string() << ": " << m.clips.size() << " clips ("
+            << f.pending << " baked in " << fixed(f.bake_s, 1) << " s, " << f.jobs << " at a time), "
+            << m.transitions.size() << " cross-clip transitions found in " << fixed(transitions_s, 2) << " s\n";
+  }
+  return to_int(ExitCode::kOk);
+}
+
+/// `--manifest-only`: the final job of a Slurm run, which fails clearly if any clip is missing.
+int manifest_only(const LoadedSet& ls, const fs::path& out, const SetBakeOptions& options, std::ostream& summary) {
+  Reporter reporter(options.progress);
+  const std::string missing = incomplete_clips(ls, out);
+  if (!missing.empty()) {
+    throw UserError(ExitCode::kRuntime,
+                    "error: " + options.out + ": set.json not written, clips not complete: " + missing +
+                        " (fix: see bake set --status " + options.out + ", then run the same bake set again)");
+  }
+  return finish_set(ls, out, options, reporter, BakeFigures{Clock::now(), 0, 1, 0.0}, summary);
+}
+
+}  // namespace
+
+LoadedSet load_set_or_throw(const std::string& file) {
+  Diagnostics diag;
+  std::optional<LoadedSet> ls = load_set(file, diag);
+  if (!ls) {
+    // Every problem, one line each; the last one is thrown so main prints it with the exit code.
+    for (std::size_t i = 0; i + 1 < diag.items().size(); ++i) std::cerr << "bake: " << format(diag.items()[i]) << '\n';
+    throw UserError(ExitCode::kBadInput, diag.items().back());
+  }
+  return std::move(*ls);
+}
+
+fs::path prepare_set_out_dir(const std::string& given, const std::string& set_file, bool record) {
+  const fs::path out = fs::absolute(given);
+  std::error_code ec;
+  if (!fs::is_directory(out, ec)) {
+    require_writable_parent(out);
+    fs::create_directories(out, ec);
+    if (ec) fail_io(given, "cannot create the output directory: " + ec.message(), "check permissions");
+  }
+  if (!record) return out;
+  // Keeps the Slurm job ids of an earlier submission: --status still wants them.
+  SetRunRecord r = read_set_record(out).value_or(SetRunRecord{});
+  r.set_file = fs::absolute(set_file).lexically_normal().string();
+  write_set_record(out, r);
+  return out;
+}
+
+int bake_set(const SetBakeOptions& options, const SimulateFn& simulate, std::ostream& summary) {
+  const Clock::time_point t0 = Clock::now();
+  const LoadedSet ls = load_set_or_throw(options.set_file);
+  if (!options.only_clip.empty()) clip_index(ls, options.only_clip);  // a bad name creates nothing
+  // Slurm tasks run side by side in one OUTDIR: only a whole bake (or the submission) records it.
+  const bool whole = options.only_clip.empty() && !options.manifest_only;
+  const fs::path out = prepare_set_out_dir(options.out, options.set_file, whole);
+  if (options.manifest_only) return manifest_only(ls, out, options, summary);
+  SetRun run{ls, out, simulate, {}, 1, Reporter(options.progress), {}, {}, {}, false};
+  const int pending = plan_clips(run, options.only_clip);
+  std::error_code ec;
   // A set.json must never describe atlases that are about to change.
   if (pending > 0) fs::remove(out / atlas::kSetManifestFile, ec);
   const int jobs = std::clamp(options.jobs > 0 ? options.jobs : default_jobs(), 1, std::max(1, pending));
@@ -348,23 +400,14 @@ int bake_set(const SetBakeOptions& options, const SimulateFn& simulate, std::ost
     return to_int(ExitCode::kInterrupted);
   }
   const double bake_s = seconds_since(t0) - bake_t0;
-  const Clock::time_point tt = Clock::now();
-  atlas::SetManifest m = set_manifest(ls, out, cross_transitions(ls, out, threads));
-  const double transitions_s = seconds_since(tt);
-  atlas::write_set_manifest(m, out);
-  run.reporter.event("done", {{"set", (out / atlas::kSetManifestFile).string()},
-                              {"clips", m.clips.size()},
-                              {"baked", pending},
-                              {"transitions", m.transitions.size()},
-                              {"bake_s", bake_s},
-                              {"transitions_s", transitions_s},
-                              {"wall_s", seconds_since(t0)}});
-  if (!options.quiet && options.progress != ProgressMode::kJson) {
-    summary << "bake: wrote " << (out / atlas::kSetManifestFile).string() << ": " << m.clips.size() << " clips ("
-            << pending << " baked in " << fixed(bake_s, 1) << " s, " << jobs << " at a time), " << m.transitions.size()
-            << " cross-clip transitions found in " << fixed(transitions_s, 2) << " s\n";
+  if (!options.only_clip.empty()) {
+    run.reporter.event("done", {{"clip", options.only_clip}, {"baked", pending}, {"wall_s", seconds_since(t0)}});
+    if (!options.quiet && options.progress != ProgressMode::kJson)
+      summary << "bake: clip '" << options.only_clip << "' of " << ls.set.file << " is complete (" << fixed(bake_s, 1)
+              << " s); set.json is written once every clip is\n";
+    return to_int(ExitCode::kOk);
   }
-  return to_int(ExitCode::kOk);
+  return finish_set(ls, out, options, run.reporter, BakeFigures{t0, pending, jobs, bake_s}, summary);
 }
 
 }  // namespace np::bake

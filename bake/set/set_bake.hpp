@@ -14,11 +14,13 @@
 /// The output does not depend on `jobs` or `threads`: every clip is baked by the deterministic
 /// simulator and renderer alone, and the transition search splits work by fixed clip pairs.
 
+#include <filesystem>
 #include <functional>
 #include <iosfwd>
 #include <string>
 
 #include "atlas/progress.hpp"
+#include "bake/set/set_file.hpp"
 
 namespace np::bake {
 
@@ -34,7 +36,16 @@ struct SetBakeOptions {
   int threads = 0;       ///< worker threads in all; 0 = all cores. Each clip gets threads / jobs.
   ProgressMode progress = ProgressMode::kNone;  ///< bar: a line per clip state on stderr; json: events on stdout
   bool quiet = false;                           ///< no summary
+  std::string only_clip;                        ///< bake this clip alone and write no set.json (a Slurm task)
+  bool manifest_only = false;                   ///< bake nothing: set.json once every clip is complete, else exit 1
 };
+
+/// Loads and checks the set file; every problem but the last goes to stderr, the last is thrown
+/// (np::UserError, exit 2).
+LoadedSet load_set_or_throw(const std::string& file);
+/// Creates OUTDIR if needed (exit 3 naming it when it cannot be) and, with `record`, records the
+/// set file in OUTDIR/bake-set.json; returns OUTDIR made absolute.
+std::filesystem::path prepare_set_out_dir(const std::string& out, const std::string& set_file, bool record);
 
 /// Runs the whole set bake; returns the exit code (0, or 130 interrupted: every clip keeps its
 /// checkpoint or finished files and no set.json is written) or throws np::UserError.

@@ -24,6 +24,11 @@ np_add_test(np_e2e_set_tests
   SOURCES set_cli_test.cpp
   LIBS np_clip np_atlas nlohmann_json::nlohmann_json)
 add_dependencies(np_e2e_set_tests bake)
+# bake set --status / --clip / --manifest-only / --slurm --dry-run (batch bakes)
+np_add_test(np_e2e_set_batch_tests
+  SOURCES set_batch_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(np_e2e_set_batch_tests bake)
 
 # player (player-app): headless replays on the tests' tiny atlas
 if(TARGET player)
