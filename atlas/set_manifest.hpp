@@ -33,7 +33,10 @@ namespace np::atlas {
 inline constexpr const char* kSetFormat = "noodlepan-set";
 inline constexpr int kSetFormatVersion = 1;
 inline constexpr const char* kSetManifestFile = "set.json";
-inline constexpr int kMaxSetClips = 64;                   ///< readers reject sets with more clips
+/// Readers reject sets with more clips. A sweep of seeds or parameters may be this large; the
+/// player, which keeps every atlas on the GPU, plays at most kMaxPlayerClips of them.
+inline constexpr int kMaxSetClips = 1024;
+inline constexpr int kMaxPlayerClips = 64;
 inline constexpr int kMaxSetTransitions = 1'000'000;      ///< readers reject longer transition lists
 /// Readers reject a larger set.json before parsing it: bake set writes about 60 bytes a
 /// transition, so 80 MiB holds kMaxSetTransitions of them.

@@ -57,6 +57,13 @@ LoadedClipSet load_set(const fs::path& path) {
   out.is_set = true;
   out.name = manifest.name;
   const fs::path set_file = out.dir / atlas::kSetManifestFile;
+  if (manifest.clips.size() > static_cast<std::size_t>(atlas::kMaxPlayerClips)) {
+    fail_input(set_file.string(), "clips",
+               std::to_string(manifest.clips.size()) + " clips are more than the " +
+                   std::to_string(atlas::kMaxPlayerClips) + " the player keeps on the GPU at once (a sweep?)",
+               "play a set of at most " + std::to_string(atlas::kMaxPlayerClips) +
+                   " clips, or one clip of a sweep with --atlas SETDIR/<clip>/atlas");
+  }
   for (std::size_t i = 0; i < manifest.clips.size(); ++i) {
     const atlas::SetClip& c = manifest.clips[i];
     out.atlases.push_back(atlas::load_atlas(out.dir / c.atlas));

@@ -126,7 +126,7 @@ TEST_CASE("set manifest errors name the JSON key", "[set_manifest]") {
         std::string::npos);
   CHECK(with([](json& j) { j.erase("clips"); }) ==
         "set.json: error: clips: missing (fix: rebake the set with 'bake set')");
-  CHECK(with([](json& j) { j["clips"] = json::array(); }).find("error: clips: expected an array of 1 to 64 clips") !=
+  CHECK(with([](json& j) { j["clips"] = json::array(); }).find("error: clips: expected an array of 1 to 1024 clips") !=
         std::string::npos);
   CHECK(with([](json& j) {
           j["clips"][1]["name"] = "Swing X";

@@ -342,6 +342,20 @@ TEST_CASE("a bad set is exit 2 with one line naming set.json and the key", "[e2e
   CHECK(missing.err.find("clips[1].atlas") != std::string::npos);
 }
 
+TEST_CASE("a set of more clips than the player holds (a sweep) is exit 2 naming the limit", "[e2e][player]") {
+  np::test::TempDir dir("player-bigset");
+  std::vector<np::test::TinySetClip> clips;
+  for (int i = 0; i <= np::atlas::kMaxPlayerClips; ++i)
+    clips.push_back({"seed-" + std::to_string(i), np::test::TinyAtlasSpec{}, MotionDescriptor{}});
+  const fs::path set = np::test::write_tiny_set(dir / "set", clips, {});
+  const auto r = play(set, "replay:" + trace("idle"), 2, {});
+  CHECK(r.exit_code == 2);
+  CHECK(line_count(r.err) == 1);
+  CHECK(r.err.find("set.json: error: clips: 65 clips are more than the 64 the player keeps on the GPU") !=
+        std::string::npos);
+  CHECK(r.err.find("--atlas SETDIR/<clip>/atlas") != std::string::npos);
+}
+
 TEST_CASE("out FILE.mp4 onto a full disk is exit 3 and leaves no video", "[e2e][player][disk]") {
   np::test::TempDir dir("player-full-video");
   const fs::path atlas = np::test::write_tiny_atlas(dir / "atlas");

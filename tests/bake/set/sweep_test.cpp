@@ -244,23 +244,22 @@ TEST_CASE("sweep: a problem of the base scene is reported against the base scene
 
 TEST_CASE("sweep: more clips than a set holds is one error before any is made", "[sweep]") {
   SweepDir d;
-  CHECK(d.problems(sweep_set("  grid: {scene.seed: [1..100]}\n")) ==
-        std::vector<std::string>{d.file() +
-                                 ":5:23: error: sweep.grid.scene.seed: range 1..100 makes more than the 64 clips the "
-                                 "set has room for (fix: sweep fewer values: a set holds at most 64 clips, clips[] "
-                                 "included)"});
-  CHECK(
-      d.problems("name: s\n"
-                 "clips:\n"
-                 "  - {name: rest, scene: a.yaml, motion: {kind: rest}}\n"
-                 "sweep:\n"
-                 "  scene: a.yaml\n"
-                 "  motion: {kind: rest}\n"
-                 "  grid: {scene.seed: [1..8], noodles.damping: [0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.07, 0.08]}\n") ==
-      std::vector<std::string>{d.file() +
-                               ":4:1: error: sweep: the sweep makes 64 clips (8 scene.seed x 8 noodles.damping), "
-                               "more than the 63 the set has room for (fix: sweep fewer values: a set holds at most "
-                               "64 clips, clips[] included)"});
+  CHECK(d.problems(sweep_set("  grid: {scene.seed: [1..2000]}\n")) ==
+        std::vector<std::string>{
+            d.file() + ":5:23: error: sweep.grid.scene.seed: range 1..2000 makes more than the 1024 clips the "
+                       "set has room for (fix: sweep fewer values: a set holds at most 1024 clips, clips[] "
+                       "included)"});
+  CHECK(d.problems("name: s\n"
+                   "clips:\n"
+                   "  - {name: rest, scene: a.yaml, motion: {kind: rest}}\n"
+                   "sweep:\n"
+                   "  scene: a.yaml\n"
+                   "  motion: {kind: rest}\n"
+                   "  grid: {scene.seed: [1..32], solver.substeps: [1..32]}\n") ==
+        std::vector<std::string>{
+            d.file() + ":4:1: error: sweep: the sweep makes 1024 clips (32 scene.seed x 32 solver.substeps), "
+                       "more than the 1023 the set has room for (fix: sweep fewer values: a set holds at most "
+                       "1024 clips, clips[] included)"});
 }
 
 TEST_CASE("sweep: a sweep over the portion is refused at the override", "[sweep]") {
