@@ -78,7 +78,7 @@ TEST_CASE("bake set --status: a failed clip's one-line error, and set.json held 
   CHECK(done.out.find("3 of 3 clips complete; set.json written") != std::string::npos);
 }
 
-TEST_CASE("bake set --clip bakes one clip; --manifest-only then writes the same set.json", "[e2e][set][batch]") {
+TEST_CASE("bake set --clip bakes one clip, and --manifest-only then writes the same set.json", "[e2e][set][batch]") {
   const np::test::TempDir dir("set-clip");
   const fs::path whole = dir / "whole";
   const fs::path parts = dir / "parts";
@@ -116,7 +116,7 @@ TEST_CASE("bake set: the batch modes' bad arguments are exit 2 with the fix", "[
   CHECK_FALSE(fs::exists(out));
 }
 
-TEST_CASE("bake set --slurm: --dry-run prints the scripts and writes nothing; no sbatch is exit 1",
+TEST_CASE("bake set --slurm: --dry-run prints the scripts and writes nothing, and no sbatch is exit 1",
           "[e2e][set][batch]") {
   const np::test::TempDir dir("set-slurm-dry");
   const fs::path out = dir / "out";
