@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <system_error>
 #include <tuple>
 #include <unordered_set>
@@ -363,14 +362,7 @@ void write_set_manifest(const SetManifest& m, const fs::path& dir) {
     throw UserError(ExitCode::kRuntime,
                     "internal error: refusing to write an invalid set manifest: " + format(diag.items().front()));
   }
-  StagedPath staged(file_path);
-  {
-    std::ofstream out(staged.temp(), std::ios::binary | std::ios::trunc);
-    out << to_json(m).dump(1) << '\n';
-    out.flush();
-    if (!out) fail_io(file_path.string(), "cannot write the set manifest", "check free space and permissions");
-  }
-  staged.commit();
+  write_text_file(file_path, to_json(m).dump(1) + "\n", "the set manifest");
 }
 
 }  // namespace np::atlas

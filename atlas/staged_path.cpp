@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 #include <system_error>
 
 #include "atlas/diagnostics.hpp"
@@ -104,6 +105,17 @@ void StagedPath::commit_rename() {
     if (ec) fail_io(final_.string(), "cannot move the finished output into place: " + ec.message(), "check permissions and free space");
   }
   committed_ = true;
+}
+
+void write_text_file(const fs::path& path, const std::string& text, const std::string& what) {
+  StagedPath staged(path);
+  {
+    std::ofstream out(staged.temp(), std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) fail_io(path.string(), "cannot write " + what, "check free space and permissions");
+  }
+  staged.commit();
 }
 
 void require_writable_parent(const fs::path& path) {

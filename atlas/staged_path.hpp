@@ -47,6 +47,10 @@ class StagedPath {
   bool keep_ = false;
 };
 
+/// Writes `text` to `path` through a StagedPath, so the file is whole or absent; a failed write
+/// is exit 3 saying it could not write `what` ("the set manifest").
+void write_text_file(const std::filesystem::path& path, const std::string& text, const std::string& what);
+
 /// Checks that the directory that would hold `path` exists and is writable; throws `UserError`
 /// (exit 3) naming the path and the fix otherwise. Call before hours of work, not after.
 void require_writable_parent(const std::filesystem::path& path);

@@ -86,16 +86,6 @@ struct SetRun {
   bool interrupted = false;
 };
 
-void write_text_file(const fs::path& path, const std::string& text, const char* what) {
-  StagedPath staged(path);
-  {
-    std::ofstream o(staged.temp(), std::ios::binary);
-    o << text;
-    if (!o.flush()) fail_io(path.string(), std::string("cannot write ") + what, "check free space and permissions");
-  }
-  staged.commit();
-}
-
 void write_stamp(const fs::path& dir, const json& stamp) {
   write_text_file(dir / kRenderStampFile, stamp.dump(1) + "\n", "the render stamp");
 }

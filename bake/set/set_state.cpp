@@ -47,13 +47,7 @@ std::string utc_now() {
 }
 
 void write_json_file(const fs::path& path, const json& j) {
-  StagedPath staged(path);
-  {
-    std::ofstream o(staged.temp(), std::ios::binary);
-    o << j.dump(1) << '\n';
-    if (!o.flush()) fail_io(path.string(), "cannot write the bake's state", "check free space and permissions");
-  }
-  staged.commit();
+  write_text_file(path, j.dump(1) + "\n", "the bake's state");
 }
 
 std::optional<json> read_json_file(const fs::path& path) {

@@ -8,7 +8,6 @@
 
 #include <array>
 #include <cerrno>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -129,15 +128,7 @@ std::string sbatch(std::vector<std::string> args, const fs::path& script) {
   return id;
 }
 
-void write_script(const fs::path& path, const std::string& text) {
-  StagedPath staged(path);
-  {
-    std::ofstream o(staged.temp(), std::ios::binary);
-    o << text;
-    if (!o.flush()) fail_io(path.string(), "cannot write the batch script", "check free space and permissions");
-  }
-  staged.commit();
-}
+void write_script(const fs::path& path, const std::string& text) { write_text_file(path, text, "the batch script"); }
 
 /// The clips to submit (neither complete nor running); notes the running ones on `os`.
 std::vector<std::size_t> clips_to_submit(const SetStatus& st, bool quiet, std::ostream& os) {
