@@ -65,6 +65,13 @@ void check_mode(const SetCommand& cmd) {
        "--slurm submits every missing clip itself", "leave out --clip and --manifest-only");
   need(cmd.bake.only_clip.empty() || !cmd.bake.manifest_only, "--clip and --manifest-only exclude each other",
        "give one of them");
+  // Both go into #SBATCH lines verbatim: a space or a newline there would write another line.
+  const auto plain = [](const std::string& v) {
+    return v.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-:.,") ==
+           std::string::npos;
+  };
+  need(plain(cmd.slurm.partition) && plain(cmd.slurm.time),
+       "--partition and --time take letters, digits and _ - : . , only", "e.g. --partition batch --time 30:00");
 }
 
 }  // namespace

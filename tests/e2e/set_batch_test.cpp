@@ -113,6 +113,10 @@ TEST_CASE("bake set: the batch modes' bad arguments are exit 2 with the fix", "[
   CHECK(run_command({bake(), "set", tiny_set(), "-o", out, "--slurm", "--clip", "rest"}).exit_code == 2);
   CHECK(run_command({bake(), "set", tiny_set(), "--slurm"}).exit_code == 2);
   CHECK(run_command({bake(), "set", tiny_set(), "-o", out, "--partition", "p"}).exit_code == 2);  // needs --slurm
+  const auto inject =
+      run_command({bake(), "set", tiny_set(), "-o", out, "--slurm", "--dry-run", "--time", "1:00\n#SBATCH --x"});
+  CHECK(inject.exit_code == 2);
+  CHECK(inject.err.find("--partition and --time take letters") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
 }
 
