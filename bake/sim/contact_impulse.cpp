@@ -105,8 +105,7 @@ constexpr std::size_t kMinParallelContacts = 2048;
 // `blocks` runs of an even number of slabs, and each block's worker solves its interiors, then
 // its inner even boundaries, then its inner odd ones, with no barrier in between; the boundaries
 // between blocks (odd ones: they share no mass) and the rest follow on the calling thread.
-// One barrier per pass instead of three: a substep makes three passes or more (two position
-// passes and the velocities), so 200 x 24 waited at 12 fewer barriers a step.
+// One barrier per pass instead of three, and a substep makes three passes or more.
 template <class F>
 void for_each_group(Scratch::Impl& w, F&& f) {
   static_assert(kContactSlabs % 2 == 0);
@@ -260,8 +259,7 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
   // The histogram weighs each contact (at its first mass) by what the position passes spend on
   // it: a tracked contact finds its closest points once a substep too, in a batch (more often
   // while the pile moves fast), about one more visit. Tracked contacts crowd around the tools,
-  // so slabs of equal mass counts left one worker with most of them (1000 x 40 at 3 s: 45,698
-  // of 48,374 in one half, when each of their visits found the closest points).
+  // so slabs of equal mass counts left one worker with most of them.
   for (auto& wb : w.workers) wb.hist.fill(0);
   w.pool.run_chunks(chunks, 1, [&](int worker, std::int64_t k, std::int64_t, std::int64_t) {
     auto& hist = w.workers[uz(worker)].hist;
@@ -331,20 +329,16 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
 }
 
 void impulse_positions(const Model& m, State& st, Scratch::Impl& w, ContactPasses mode) {
-  // Passes: two suffice for a pile at rest or stirred. A landing pile (1000 x 40: a 70 cm stack
-  // arriving at up to 3.7 m/s) compresses its lower layers by millimetres per substep; measured
-  // there, checking every step of the landing: 223 interpenetrating pairs with the second pass
-  // over the first pass's active contacts only, 31 with it over every contact, 5 with three
-  // such passes, none with four. A pile at rest with a few fast noodles (flicked by a
-  // chopstick) has its large corrections around them: the hot contacts get what a landing
-  // gets, the rest four passes over their active contacts (kHot).
+  // Passes: two suffice for a pile at rest or stirred; a landing pile compresses its lower
+  // layers by millimetres a substep and needs four over every contact to leave no pair
+  // interpenetrating, and a pile with a few fast noodles gets those four on its hot contacts.
   const int passes = mode == ContactPasses::kActive ? 2 : 4;
   const double D = m.contact_distance_m;
   const double deep = -0.25 * D;  // a constraint below this still needs passes
   // Contacts from visit_from(g) on are visited by every later pass, and the tracked ones among
-  // them find their closest points at every visit (in the 1000 x 40 landing, with them found
-  // once per pass or once per substep, frames ended with 1 and 3 interpenetrating pairs); the
-  // other tracked contacts once per substep, a group's together (track_closest).
+  // them find their closest points at every visit (less often left a landing pile's frames
+  // with interpenetrating pairs); the other tracked contacts once per substep, a group's
+  // together (track_closest).
   const bool all_hot = mode == ContactPasses::kEvery;
   auto visit_from = [&](int g) { return all_hot ? w.contact_group[uz(g)] : w.contact_hot[uz(g)]; };
   const double wi = m.inv_mass;

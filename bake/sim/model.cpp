@@ -130,9 +130,9 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   held_flag.assign(uz(P), 0);
   held.reserve(uz(P));
   reach.assign(G, 0.0);
-  // Reserved for piles as dense as the 1000 x 40 benchmark's at its densest (measured: 18
-  // candidate pairs, 9 contacts and 7.6 grid entries per segment), with room to spare. A denser
-  // pile grows them (geometrically, so a few times at most) and then stays allocation-free.
+  // Reserved for piles as dense as the 1000 x 40 benchmark's at its densest, with room to spare;
+  // a denser pile grows them (geometrically, so a few times at most) and then stays
+  // allocation-free.
   constexpr std::size_t kPairsPerSegment = 24;
   constexpr std::size_t kContactsPerSegment = 12;
   contacts.reserve(kContactsPerSegment * G + 256);

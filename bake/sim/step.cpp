@@ -61,15 +61,10 @@ void mark_hot(const Model& m, Scratch::Impl& w) {
     std::fill(w.hot_mass.begin() + m.strand_offsets[uz(s)], w.hot_mass.begin() + m.strand_offsets[uz(s) + 1], 1);
 }
 
-// The impulse model treats the pile as falling when more than one mass in this many moves
-// more than D in a step. A few fast masses (a noodle flicked by a chopstick) keep contacts found
-// once per step: theirs are tracked (narrowphase.cpp) and their noodles' contacts get four
-// position passes (impulse_positions, ContactPasses::kHot). Measured against finding contacts
-// every substep for them: fewer interpenetrations on stirred test scenes over six seeds (5
-// pair-steps against 20) and 3 % faster on 200 x 24. Against four passes over every contact:
-// steps with fast masses cost 1.2x a plain step instead of 2.1x on 1000 x 40 (9 % of its steps
-// at rest have one), and configs/large.yaml has 7 interpenetrating pair-steps in 10 s instead of
-// 17, none at a frame's end instead of 2.
+// The impulse model treats the pile as falling when more than one mass in this many moves more
+// than D in a step; a few fast masses (a noodle flicked by a chopstick) only make their own
+// noodles' contacts "hot" (four position passes), which interpenetrates less and costs less than
+// treating the whole pile as falling.
 constexpr std::int64_t kFallingShare = 32;
 
 enum { kBroad, kIntegrate, kTools, kNarrow, kSolve, kPan, kStats };

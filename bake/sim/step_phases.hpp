@@ -92,8 +92,8 @@ inline double reach_margin(const Model& model, double dt_s) {
 /// A refreshed segment lists its pairs up to `skin_m` farther than its reach (0: none kept
 /// beyond what this query needs, for a pile that is queried again every substep anyway).
 void find_candidate_pairs(const Model& model, const State& state, Scratch::Impl& w, double dt_s, double skin_m);
-/// The pair cache's skin for a pile at rest or stirred, m (D/8; measured on 200 x 24 against
-/// D/16 and D/4: the sum of broad and narrow phase was 2-4 % lower).
+/// The pair cache's skin for a pile at rest or stirred, m: D/8, where the broad and narrow
+/// phases together cost least.
 double pair_cache_skin(const Model& model);
 /// Sorts `v` (pairs of segments below `segments`) into pair order: an LSD radix sort over the
 /// bytes the indices use, b's then a's (std::sort for short lists). `tmp` is scratch.

@@ -105,7 +105,7 @@ void move_tools(const Model& m, State& st, double t_end_s) {
       // Chopsticks are solid: a walk never closes on another tool to less than five noodle
       // diameters between their surfaces; it stays put this substep and turns away. Noodles
       // caught in a narrow gap between two infinite-mass tools closing on each other can only
-      // be crushed (the 1000 x 40 benchmark crushed a pile six layers deep in a 5.6 mm gap).
+      // be crushed.
       const Eigen::Vector2d here = st.tool.col(k).head<2>();
       for (int j = 0; j < m.tools; ++j) {
         if (j == k) continue;
