@@ -144,12 +144,14 @@ std::vector<Axis> read_grid(const YAML::Node& grid, int max_points, const std::s
     const std::string set_key = "sweep.grid." + axis.key;
     if (!check_overlap(axis.key, it->first, keys, set_key, file, diag)) continue;
     keys.push_back(axis.key);
-    if (!it->second.IsSequence() || it->second.size() == 0) {
-      diag.add(at(file, pos_of(it->second), set_key, "expected a non-empty list of values",
+    // A copy: the iterator's `->` yields a temporary, which a range-for would outlive.
+    const YAML::Node values = it->second;
+    if (!values.IsSequence() || values.size() == 0) {
+      diag.add(at(file, pos_of(values), set_key, "expected a non-empty list of values",
                   "write it as [a, b, ...]; [A..B] lists the integers A to B"));
       continue;
     }
-    for (const YAML::Node& item : it->second) expand_item(item, axis.key, set_key, max_points, axis, file, diag);
+    for (const YAML::Node& item : values) expand_item(item, axis.key, set_key, max_points, axis, file, diag);
     axes.push_back(std::move(axis));
   }
   return axes;

@@ -18,4 +18,6 @@ np_add_fuzzer(trace_fuzz np_player_input_mapping)
 np_add_fuzzer(clip_layout_fuzz np_clip hdf5::hdf5)
 # The set file's reader alone: np_set as a whole would pull in np_render and OpenCV.
 np_add_fuzzer(set_file_fuzz np_scene np_sim)
-target_sources(set_file_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/bake/set/set_file.cpp)
+target_sources(set_file_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/bake/set/set_file.cpp
+                                     ${PROJECT_SOURCE_DIR}/bake/set/sweep.cpp
+                                     ${PROJECT_SOURCE_DIR}/bake/set/sweep_scene.cpp)
