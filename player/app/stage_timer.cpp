@@ -16,7 +16,12 @@ const char* row_name(Row r) {
 }
 
 StageTimer::StageTimer(std::size_t capacity) : capacity_(std::max<std::size_t>(capacity, 1)) {
-  for (auto& s : samples_) s.reserve(capacity_);
+  // Writing the whole ring once makes its pages resident now, so a kiosk's resident memory is
+  // flat from the first frame and a growth seen in its health lines is a real one.
+  for (auto& s : samples_) {
+    s.assign(capacity_, 0.0);
+    s.clear();
+  }
 }
 
 void StageTimer::add(const std::array<double, static_cast<int>(Row::kCount)>& seconds) {
