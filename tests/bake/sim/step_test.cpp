@@ -147,7 +147,10 @@ TEST_CASE("in a dense, deep pile the buffers stop growing once it has landed", "
   spec.placement.radius_fraction = 0.15;
   auto m = compile_model(spec);
   State st = initial_state(*m);
-  Scratch scratch(*m, 2);
+  // One worker: with two, chunks go to whichever worker is free, so how the pair lists are split
+  // and merged, and so the buffers' capacities, depend on timing (a loaded machine once grew the
+  // pair buffers after landing); the bits do not.
+  Scratch scratch(*m, 1);
   auto& w = scratch.impl();
   auto capacities = [&] {
     // The pair cache's fresh pairs and next list swap with each other and with w.pairs.
