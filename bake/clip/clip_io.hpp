@@ -28,6 +28,10 @@ namespace np::clip {
 /// and the dataset and says what to do.
 Clip read_clip(const std::string& path);
 
+/// The scene text of the finished clip at `path`, with read_clip's checks of the file and its
+/// root attributes but without reading a frame (what `bake set` compares to decide a rebake).
+std::string read_clip_scene(const std::string& path);
+
 /// Writes `clip` to `path` (replacing it) exactly as a bake would, including the
 /// `/frames/by_index` views, and marks it complete. Throws `np::UserError` (exit 3) on I/O failure.
 void write_clip(const Clip& clip, const std::string& path);

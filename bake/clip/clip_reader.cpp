@@ -236,6 +236,15 @@ Clip read_clip(const std::string& path) {
   return c;
 }
 
+std::string read_clip_scene(const std::string& path) {
+  h5::silence_errors();
+  Reader r(path);
+  Clip c;
+  r.open();
+  r.check_format(c);
+  return c.scene_yaml;
+}
+
 void write_clip(const Clip& clip, const std::string& path) {
   ClipHeader h;
   h.generator = clip.generator;

@@ -81,7 +81,7 @@ ClipPlan plan_clip(const fs::path& dir, const SetClipSpec& c, const Scene& scene
     plan.reason = "not baked yet";
   } else {
     try {
-      plan.work = clip::read_clip(clip_path.string()).scene_yaml == scene.text ? Work::kRender : Work::kSimulate;
+      plan.work = clip::read_clip_scene(clip_path.string()) == scene.text ? Work::kRender : Work::kSimulate;
       plan.reason = plan.work == Work::kSimulate ? "the scene changed" : "";
     } catch (const UserError&) {
       plan.reason = "clip.h5 is incomplete";

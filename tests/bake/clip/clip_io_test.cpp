@@ -222,6 +222,25 @@ TEST_CASE("resume drops frames after the last checkpoint and continues identical
   require_equal(c, np::clip::read_clip(path.string()));
 }
 
+TEST_CASE("read_clip_scene gives a finished clip's scene text and refuses an unfinished one") {
+  np::test::TempDir dir("clip");
+  const Clip c = make_clip(3);
+  np::clip::write_clip(c, (dir / "done.h5").string());
+  CHECK(np::clip::read_clip_scene((dir / "done.h5").string()) == c.scene_yaml);
+  {
+    auto w = np::clip::ClipWriter::create(dir / "open.h5", header_of(c));
+    w.append(frame_of(c, 0));
+    w.close();
+  }
+  try {
+    np::clip::read_clip_scene((dir / "open.h5").string());
+    FAIL("an unfinished clip was read");
+  } catch (const np::UserError& e) {
+    CHECK(e.code() == np::ExitCode::kBadInput);
+    CHECK(std::string(e.what()).find("did not finish") != std::string::npos);
+  }
+}
+
 TEST_CASE("resume refuses a file without a checkpoint or a finished clip") {
   np::test::TempDir dir("clip");
   const Clip c = make_clip(2);
