@@ -9,6 +9,7 @@ add_library(np_set
   set_plan.cpp
   set_state.cpp
   set_status.cpp
+  run_capture.cpp
   slurm.cpp
   sweep.cpp
   sweep_scene.cpp

@@ -1,7 +1,6 @@
 // Deciding what a clip of a set needs from the files in its directory (bake/set/set_plan.hpp).
 #include "bake/set/set_plan.hpp"
 
-#include <fstream>
 #include <optional>
 
 #include "atlas/diagnostics.hpp"
@@ -9,22 +8,13 @@
 #include "atlas/staged_path.hpp"
 #include "bake/clip/clip_io.hpp"
 #include "bake/render/sha256.hpp"
+#include "bake/set/set_state.hpp"
 
 namespace np::bake {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-std::optional<json> read_json(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return std::nullopt;
-  try {
-    return json::parse(in);
-  } catch (const json::exception&) {
-    return std::nullopt;
-  }
-}
 
 /// Looks at a partial clip.h5: resumable when it holds this scene, else it is removed.
 void plan_resume(const fs::path& clip_path, const Scene& scene, bool tidy, ClipPlan& plan) {
@@ -50,7 +40,7 @@ void plan_resume(const fs::path& clip_path, const Scene& scene, bool tidy, ClipP
 void plan_render(const fs::path& dir, const SetClipSpec& c, const Scene& scene, int frames, ClipPlan& plan) {
   Diagnostics diag;
   const std::optional<atlas::Manifest> m = atlas::read_manifest(dir / "atlas", diag);
-  const std::optional<json> stamp = read_json(dir / kRenderStampFile);
+  const std::optional<json> stamp = read_json_object(dir / kRenderStampFile);
   if (!m) {
     plan.reason = "no atlas yet";
   } else if (m->source_sha256 != render::sha256_file(dir / "clip.h5")) {

@@ -2,12 +2,10 @@
 #include "bake/set/set_state.hpp"
 
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
 #include <cerrno>
-#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
@@ -16,6 +14,7 @@
 
 #include "atlas/diagnostics.hpp"
 #include "atlas/staged_path.hpp"
+#include "bake/set/run_capture.hpp"
 
 namespace np::bake {
 namespace {
@@ -50,7 +49,32 @@ void write_json_file(const fs::path& path, const json& j) {
   write_text_file(path, j.dump(1) + "\n", "the bake's state");
 }
 
-std::optional<json> read_json_file(const fs::path& path) {
+/// Whether `squeue` still lists the Slurm task `job` ("JOBID_TASK"); true when it cannot tell.
+bool slurm_task_listed(const std::string& job) {
+  std::string text;
+  const int rc = run_capture({"squeue", "-h", "-j", job, "-o", "%T"}, text, true);
+  if (rc == -1 || rc == 127) return true;  // no squeue here
+  // squeue fails on a job id it has forgotten, and lists nothing for one that has ended.
+  return rc == 0 && !text.empty();
+}
+
+/// The fields of a clip record; throws json::exception on a field of the wrong type.
+void read_clip_fields(const json& j, ClipRunRecord& r) {
+  const std::string s = j.value("state", "");
+  r.state = s == "failed"        ? ClipRunState::kFailed
+            : s == "interrupted" ? ClipRunState::kInterrupted
+                                 : ClipRunState::kRunning;
+  r.host = j.value("host", "");
+  r.pid = j.value("pid", 0LL);
+  r.slurm_job = j.value("slurm_job", "");
+  r.started_utc = j.value("started_utc", "");
+  r.error = j.value("error", "");
+  r.exit_code = j.value("exit_code", 0);
+}
+
+}  // namespace
+
+std::optional<json> read_json_object(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
   try {
@@ -60,23 +84,6 @@ std::optional<json> read_json_file(const fs::path& path) {
   }
   return std::nullopt;
 }
-
-/// Whether `squeue` still lists the Slurm task `job` ("JOBID_TASK"); true when it cannot tell.
-bool slurm_task_listed(const std::string& job) {
-  if (job.find_first_not_of("0123456789_") != std::string::npos) return true;
-  const std::string cmd = "squeue -h -j " + job + " -o %T 2>/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return true;
-  std::array<char, 256> buf{};
-  std::string text;
-  while (std::fgets(buf.data(), buf.size(), p) != nullptr) text += buf.data();
-  const int rc = pclose(p);
-  if (rc == -1 || (WIFEXITED(rc) && WEXITSTATUS(rc) == 127)) return true;  // no squeue here
-  // squeue fails on a job id it has forgotten, and lists nothing for one that has ended.
-  return rc == 0 && !text.empty();
-}
-
-}  // namespace
 
 std::string host_name() {
   std::array<char, 256> buf{};
@@ -107,19 +114,14 @@ void write_clip_record(const fs::path& clip_dir, const ClipRunRecord& r) {
 }
 
 std::optional<ClipRunRecord> read_clip_record(const fs::path& clip_dir) {
-  const std::optional<json> j = read_json_file(clip_dir / kClipStateFile);
+  const std::optional<json> j = read_json_object(clip_dir / kClipStateFile);
   if (!j) return std::nullopt;
   ClipRunRecord r;
-  const std::string s = j->value("state", "");
-  r.state = s == "failed"        ? ClipRunState::kFailed
-            : s == "interrupted" ? ClipRunState::kInterrupted
-                                 : ClipRunState::kRunning;
-  r.host = j->value("host", "");
-  r.pid = j->value("pid", 0LL);
-  r.slurm_job = j->value("slurm_job", "");
-  r.started_utc = j->value("started_utc", "");
-  r.error = j->value("error", "");
-  r.exit_code = j->value("exit_code", 0);
+  try {  // a record with a field of the wrong type is as good as none
+    read_clip_fields(*j, r);
+  } catch (const json::exception&) {
+    return std::nullopt;
+  }
   return r;
 }
 
@@ -144,12 +146,16 @@ void write_set_record(const fs::path& out, const SetRunRecord& r) {
 }
 
 std::optional<SetRunRecord> read_set_record(const fs::path& out) {
-  const std::optional<json> j = read_json_file(out / kSetRunFile);
+  const std::optional<json> j = read_json_object(out / kSetRunFile);
   if (!j) return std::nullopt;
   SetRunRecord r;
-  r.set_file = j->value("set_file", "");
-  r.array_job = j->value("slurm_array_job", "");
-  r.manifest_job = j->value("slurm_manifest_job", "");
+  try {
+    r.set_file = j->value("set_file", "");
+    r.array_job = j->value("slurm_array_job", "");
+    r.manifest_job = j->value("slurm_manifest_job", "");
+  } catch (const json::exception&) {
+    return std::nullopt;
+  }
   return r;
 }
 

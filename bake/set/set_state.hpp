@@ -12,6 +12,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 namespace np::bake {
 
 enum class ClipRunState { kRunning, kFailed, kInterrupted };
@@ -51,6 +53,10 @@ bool record_alive(const ClipRunRecord& r);
 
 void write_set_record(const std::filesystem::path& out, const SetRunRecord& r);
 std::optional<SetRunRecord> read_set_record(const std::filesystem::path& out);
+
+/// The JSON object in `path`, or nullopt when it is missing, unreadable or not an object: the
+/// bake's own small files (records, render stamps), which a damaged copy must not stop.
+std::optional<nlohmann::json> read_json_object(const std::filesystem::path& path);
 
 /// Name of this machine (gethostname), "" if unknown.
 std::string host_name();

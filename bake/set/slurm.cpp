@@ -1,24 +1,16 @@
 // `bake set --slurm` (bake/set/slurm.hpp): the batch scripts, and submitting them with sbatch.
 #include "bake/set/slurm.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <array>
-#include <cerrno>
 #include <iostream>
 #include <sstream>
 
 #include "atlas/diagnostics.hpp"
 #include "atlas/set_manifest.hpp"
 #include "atlas/staged_path.hpp"
+#include "bake/set/run_capture.hpp"
 #include "bake/set/set_bake.hpp"
 #include "bake/set/set_state.hpp"
 #include "bake/set/set_status.hpp"
-
-extern char** environ;
 
 namespace np::bake {
 namespace {
@@ -77,37 +69,6 @@ std::string manifest_script(const LoadedSet& ls, const std::string& cmd, const f
     << common_directives(o) << "#SBATCH --output=" << shell_quote((out / "logs" / "manifest.log").string()) << "\n"
     << "exec " << cmd << " --manifest-only --threads \"${SLURM_CPUS_PER_TASK:-1}\" --progress none\n";
   return s.str();
-}
-
-/// Runs `argv` (found on PATH), returning its exit code and its stdout; stderr passes through.
-int run_capture(const std::vector<std::string>& argv, std::string& out) {
-  std::array<int, 2> fd{};
-  if (pipe(fd.data()) != 0) return -1;
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_adddup2(&fa, fd[1], STDOUT_FILENO);
-  posix_spawn_file_actions_addclose(&fa, fd[0]);
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = 0;
-  const int err = posix_spawnp(&pid, args[0], &fa, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  close(fd[1]);
-  if (err != 0) {
-    close(fd[0]);
-    return err == ENOENT ? 127 : -1;
-  }
-  std::array<char, 512> buf{};
-  for (ssize_t n; (n = read(fd[0], buf.data(), buf.size())) != 0;) {
-    if (n > 0) out.append(buf.data(), static_cast<std::size_t>(n));
-    if (n < 0 && errno != EINTR) break;
-  }
-  close(fd[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 /// sbatch --parsable ARGS SCRIPT; returns the job id or throws (exit 1) saying why.

@@ -91,6 +91,14 @@ TEST_CASE("clip run records: written, read back, alive only while their process 
 
   clear_clip_record(dir.path());
   CHECK_FALSE(read_clip_record(dir.path()).has_value());
+
+  // A damaged record (not JSON, or a field of the wrong type) reads as none, never as an error.
+  dir.write(kClipStateFile, "{\"state\": \"failed\", \"pid\": \"seven\"}\n");
+  CHECK_FALSE(read_clip_record(dir.path()).has_value());
+  dir.write(kClipStateFile, "{\"state\": \"fail");
+  CHECK_FALSE(read_clip_record(dir.path()).has_value());
+  dir.write(kSetRunFile, "{\"set_file\": 3}\n");
+  CHECK_FALSE(read_set_record(dir.path()).has_value());
 }
 
 TEST_CASE("set status from records: failed with its error, a dead bake, running, missing", "[set][batch]") {
