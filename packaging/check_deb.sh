@@ -33,6 +33,8 @@ if [ -x "$usr/bin/bake" ]; then
   "$usr/bin/bake" --version | grep -q '^bake ' || fail "extracted bake --version"
   "$usr/bin/bake" run -q --progress none "$share/configs/paper.yaml" -o baked > bake.log 2>&1 || {
     cat bake.log; fail "extracted bake run of paper.yaml failed"; }
-  [ -s baked/atlas/atlas.json ] && [ -s baked/clip.h5 ] || fail "extracted bake run wrote no clip or atlas"
+  for f in baked/clip.h5 baked/atlas/atlas.json baked/preview.mp4; do
+    [ -s "$f" ] || fail "extracted bake run wrote no $f"
+  done
 fi
 echo "check_deb: $(basename "$deb"): ok"

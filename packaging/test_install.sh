@@ -38,11 +38,6 @@ for scene in "$share"/configs/*.yaml "$share"/configs/motion/*.yaml; do
   case $scene in */kiosk.yaml) continue ;; esac
   "$prefix/bin/bake" validate -q "$scene" || fail "installed bake validate $scene failed"
 done
-# The installed bake bakes a shipped scene end to end (paper.yaml: a few seconds).
-"$prefix/bin/bake" run -q --progress none "$share/configs/paper.yaml" -o baked > bake.log 2>&1 || {
-  cat bake.log; fail "installed bake run of paper.yaml failed"; }
-for f in baked/clip.h5 baked/atlas/atlas.json baked/preview.mp4; do [ -s "$f" ] || fail "bake run wrote no $f"; done
-
 # With its share directory gone the installed player must fail naming it, not fall back to the
 # source tree it was built from.
 mv "$share" "$share.away"

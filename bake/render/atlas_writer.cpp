@@ -7,7 +7,6 @@
 #include <exception>
 #include <thread>
 
-
 #include "atlas/diagnostics.hpp"
 #include "atlas/interrupt.hpp"
 #include "atlas/manifest_io.hpp"

@@ -1,6 +1,6 @@
 // End-to-end: what a build server sees of a set bake besides the clips: `bake set --status`,
 // `--clip` (one clip, as a Slurm task runs it), `--manifest-only` (the final job) and
-// `--slurm --dry-run`, through the real binary on the three tiny clips of tests/slurm/fixtures.
+// `--slurm --dry-run`, through the real binary on the three quick clips of tests/slurm/fixtures.
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -18,7 +18,8 @@ using nlohmann::json;
 using np::test::run_command;
 
 std::string bake() { return (np::test::binary_dir() / "bake/cli/bake").string(); }
-std::string tiny_set() { return (np::test::source_dir() / "tests/slurm/fixtures/tiny-set.yaml").string(); }
+/// Three quick clips: rest, swing, third (the Slurm test's set has a slow one it can cancel).
+std::string tiny_set() { return (np::test::source_dir() / "tests/slurm/fixtures/quick-set.yaml").string(); }
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -54,7 +55,7 @@ TEST_CASE("bake set --status: a failed clip's one-line error, and set.json held 
   CHECK(swing.find("swing: failed: ") == 0);
   CHECK(swing.find("exists and is not a directory") != std::string::npos);
   CHECK(swing.find("(exit 2;") != std::string::npos);
-  CHECK(status_line(st.out, "slow").find("slow: missing") == 0);
+  CHECK(status_line(st.out, "third").find("third: missing") == 0);
   CHECK(st.out.find("1 of 3 clips complete; set.json not written") != std::string::npos);
 
   const auto js = run_command({bake(), "set", "--status", out.string(), "--progress", "json"});
@@ -67,7 +68,7 @@ TEST_CASE("bake set --status: a failed clip's one-line error, and set.json held 
   const auto m = run_command({bake(), "set", tiny_set(), "-o", out.string(), "--manifest-only"});
   CHECK(m.exit_code == 1);
   CHECK(m.err.find("set.json not written, clips not complete: swing (failed: ") != std::string::npos);
-  CHECK(m.err.find("slow (not baked yet)") != std::string::npos);
+  CHECK(m.err.find("third (not baked yet)") != std::string::npos);
   CHECK_FALSE(fs::exists(out / "set.json"));
 
   // Mended, the rerun bakes what is missing, clears the failure and writes set.json.
@@ -83,7 +84,7 @@ TEST_CASE("bake set --clip bakes one clip, and --manifest-only then writes the s
   const fs::path whole = dir / "whole";
   const fs::path parts = dir / "parts";
   REQUIRE(run_command({bake(), "set", tiny_set(), "-o", whole.string(), "-q"}).exit_code == 0);
-  for (const char* clip : {"slow", "rest", "swing"}) {
+  for (const char* clip : {"third", "rest", "swing"}) {
     const auto r = run_command(
         {bake(), "set", tiny_set(), "-o", parts.string(), "--clip", clip, "--threads", "1", "--progress", "none"});
     REQUIRE(r.exit_code == 0);
@@ -92,7 +93,7 @@ TEST_CASE("bake set --clip bakes one clip, and --manifest-only then writes the s
   }
   REQUIRE(run_command({bake(), "set", tiny_set(), "-o", parts.string(), "--manifest-only", "-q"}).exit_code == 0);
   CHECK(slurp(parts / "set.json") == slurp(whole / "set.json"));
-  for (const char* f : {"rest/clip.h5", "swing/atlas/atlas.json", "slow/clip.h5", "slow/render.json"})
+  for (const char* f : {"rest/clip.h5", "swing/atlas/atlas.json", "third/clip.h5", "third/render.json"})
     CHECK(slurp(parts / f) == slurp(whole / f));
 }
 
@@ -102,7 +103,7 @@ TEST_CASE("bake set: the batch modes' bad arguments are exit 2 with the fix", "[
   const auto unknown = run_command({bake(), "set", tiny_set(), "-o", out, "--clip", "nope"});
   CHECK(unknown.exit_code == 2);
   CHECK(unknown.err.find("no clip 'nope'") != std::string::npos);
-  CHECK(unknown.err.find("rest, swing, slow") != std::string::npos);
+  CHECK(unknown.err.find("rest, swing, third") != std::string::npos);
 
   const auto no_record = run_command({bake(), "set", "--status", out});
   CHECK(no_record.exit_code == 2);
@@ -131,14 +132,14 @@ TEST_CASE("bake set --slurm: --dry-run prints the scripts and writes nothing, an
   CHECK(dry.out.find("#SBATCH --cpus-per-task=2\n") != std::string::npos);
   CHECK(dry.out.find("#SBATCH --partition=batch\n") != std::string::npos);
   CHECK(dry.out.find("#SBATCH --time=5:00\n") != std::string::npos);
-  CHECK(dry.out.find("clips=(rest swing slow)\n") != std::string::npos);
+  CHECK(dry.out.find("clips=(rest swing third)\n") != std::string::npos);
   CHECK(dry.out.find("--manifest-only") != std::string::npos);
   CHECK(dry.out.find("sbatch --parsable --dependency=afterany:") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
 
   // Two clips baked already: the array holds only the third.
   REQUIRE(run_command({bake(), "set", tiny_set(), "-o", out.string(), "--clip", "rest", "-q"}).exit_code == 0);
-  REQUIRE(run_command({bake(), "set", tiny_set(), "-o", out.string(), "--clip", "slow", "-q"}).exit_code == 0);
+  REQUIRE(run_command({bake(), "set", tiny_set(), "-o", out.string(), "--clip", "third", "-q"}).exit_code == 0);
   const auto rest = run_command({bake(), "set", tiny_set(), "-o", out.string(), "--slurm", "--dry-run"});
   CHECK(rest.out.find("#SBATCH --array=1\n") != std::string::npos);
 
