@@ -154,6 +154,23 @@ struct FrameBuffers {
   }
 };
 
+/// When a bake writes its checkpoints: after frame 0, then after each frame whose end crosses a
+/// multiple of `every_s`, except the last frame (finishing writes that one). `--resume` replays
+/// the same schedule, so a resumed clip's file is laid out like one baked without a stop.
+struct CheckpointSchedule {
+  std::int64_t frames_total = 0;
+  int steps_per_frame = 1;
+  double dt_s = 0.0;
+  double every_s = 0.0;
+
+  bool after(std::int64_t frames) const {
+    if (frames == 1) return true;
+    const double t_s = static_cast<double>((frames - 1) * steps_per_frame) * dt_s;
+    const double t_prev = t_s - static_cast<double>(steps_per_frame) * dt_s;
+    return std::floor(t_s / every_s) > std::floor(t_prev / every_s) && frames < frames_total;
+  }
+};
+
 /// The hidden test hook NP_TEST_INTERRUPT_AFTER_FRAMES=N: behave as if SIGINT arrived once the
 /// clip holds N frames (tests of interrupt and resume without racing a real signal).
 /// NP_TEST_ABORT_AFTER_FRAMES=N dies on the spot (exit 137, no cleanup) like a SIGKILL would.
@@ -210,6 +227,8 @@ int run_simulate(const SimulateArgs& args, const CommonOptions& common) {
   const double scale_j = energy_scale_j(scene.model, state);
   const std::int64_t frames_total = scene.frame_count();
   const int steps_per_frame = sim::steps_per_frame(model);
+  const CheckpointSchedule checkpoints{frames_total, steps_per_frame, sim::step_dt_s(model),
+                                       scene.output.checkpoint_every_s};
 
   StagedPath staged(out);
   staged.keep();  // a failed or interrupted bake leaves its partial file for --resume
@@ -221,7 +240,7 @@ int run_simulate(const SimulateArgs& args, const CommonOptions& common) {
     std::cerr << "bake: note: no partial bake of " << out.string() << " to resume; starting from the beginning\n";
   }
   if (can_resume) {
-    writer.emplace(clip::ClipWriter::resume(staged.temp()));
+    writer.emplace(clip::ClipWriter::resume(staged.temp(), [&](std::int64_t n) { return checkpoints.after(n); }));
     if (writer->header().scene_yaml != scene.text) {
       writer->close();
       throw UserError(ExitCode::kBadInput,
@@ -241,7 +260,6 @@ int run_simulate(const SimulateArgs& args, const CommonOptions& common) {
   progress.update(writer->frame_count());
   const std::int64_t hook = test_hook("NP_TEST_INTERRUPT_AFTER_FRAMES");
   const std::int64_t abort_hook = test_hook("NP_TEST_ABORT_AFTER_FRAMES");
-  const double every_s = scene.output.checkpoint_every_s;
   sim::State frame_start = state;  // the state at the last frame boundary (what an interrupt saves)
   bool interrupted = false;
   while (writer->frame_count() < frames_total) {
@@ -259,8 +277,7 @@ int run_simulate(const SimulateArgs& args, const CommonOptions& common) {
       blow_up(scene, model, stats, t_s, writer->frame_count(), scale_j);
     }
     writer->append(buffers.record(model, state, stats));
-    const double t_prev = t_s - static_cast<double>(steps_per_frame) * sim::step_dt_s(model);
-    if (std::floor(t_s / every_s) > std::floor(t_prev / every_s) && writer->frame_count() < frames_total) {
+    if (checkpoints.after(writer->frame_count())) {
       writer->write_checkpoint(to_checkpoint(state, writer->frame_count()));
       progress.event("checkpoint", {{"frame", writer->frame_count()}, {"time_s", t_s}});
     }

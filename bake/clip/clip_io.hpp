@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -83,6 +84,16 @@ struct Checkpoint {
   const CheckpointField* find(const std::string& name) const;
 };
 
+/// What an unfinished clip (a bake's `.partial`) holds: its header and its last checkpoint.
+struct PartialClip {
+  ClipHeader header;
+  Checkpoint checkpoint;  ///< frame_count frames before it are in the file
+};
+
+/// Reads an unfinished clip without changing it. Throws `np::UserError` exit 2 if the file is not
+/// an unfinished clip, has no complete checkpoint or holds fewer frames than its checkpoint.
+PartialClip read_partial_clip(const std::filesystem::path& path);
+
 /// Streams a clip to disk: create (or reopen to resume), append frames, checkpoint, finalize.
 /// Frames are appended to extendible datasets and flushed at every checkpoint, so a killed bake
 /// loses at most the frames since its last checkpoint. Not thread-safe; one writer per file.
@@ -92,10 +103,15 @@ class ClipWriter {
   /// Creates `path` (replacing any file there) with `header`'s attributes and topology and no
   /// frames. The root attribute `complete` stays 0 until `finalize`.
   static ClipWriter create(const std::filesystem::path& path, const ClipHeader& header);
-  /// Reopens an unfinished clip for `--resume`: reads its header and last checkpoint and drops any
-  /// frames recorded after that checkpoint. Throws exit 2 if the file is not an unfinished clip
-  /// or has no checkpoint.
-  static ClipWriter resume(const std::filesystem::path& path);
+  /// Continues an unfinished clip for `--resume` from its last checkpoint. The frames up to that
+  /// checkpoint are written again, into a new file that then replaces `path`, with a checkpoint
+  /// after every frame count for which `checkpoint_after` is true, exactly as the uninterrupted
+  /// bake wrote them: HDF5 forgets its free space when a file closes, so appending to the
+  /// reopened file would lay out different bytes than a bake that never stopped. Frames after
+  /// the checkpoint are dropped. Throws exit 2 if the file is not an unfinished clip or has no
+  /// checkpoint, exit 3 if the new file cannot be written (`path` is then left as it was).
+  static ClipWriter resume(const std::filesystem::path& path,
+                           const std::function<bool(std::int64_t frames)>& checkpoint_after);
 
   ClipWriter(ClipWriter&&) noexcept;
   ClipWriter& operator=(ClipWriter&&) noexcept;
@@ -117,8 +133,9 @@ class ClipWriter {
   /// Flushes and closes without finalizing (the file stays resumable). Safe to call twice.
   void close();
 
+  struct Impl;  ///< the open file (clip_writer.cpp)
+
  private:
-  struct Impl;
   explicit ClipWriter(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

@@ -1,5 +1,6 @@
 // ClipWriter: streams clip.h5 frame by frame, with checkpoints and resume (docs/clip-format.md).
 #include <cstdio>
+#include <utility>
 
 #include "atlas/diagnostics.hpp"
 #include "atlas/staged_path.hpp"
@@ -60,11 +61,22 @@ bool write_row(hid_t ds, hid_t mem_type, std::int64_t frame, const void* data) {
   return H5Dwrite(ds, mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT, data) >= 0;
 }
 
-bool truncate_rows(hid_t ds, std::int64_t frames) {
-  std::vector<hsize_t> d = h5::dims(ds);
-  if (d.empty()) return false;
-  d[0] = static_cast<hsize_t>(frames);
-  return H5Dset_extent(ds, d.data()) >= 0;
+/// Reads row `frame` of `ds` into `data`.
+bool read_row(hid_t ds, hid_t mem_type, std::int64_t frame, void* data) {
+  const std::vector<hsize_t> d = h5::dims(ds);
+  if (d.empty() || static_cast<hsize_t>(frame) >= d[0]) return false;
+  h5::Id file_space = h5::space(H5Dget_space(ds));
+  std::vector<hsize_t> start(d.size(), 0);
+  std::vector<hsize_t> count = d;
+  start[0] = static_cast<hsize_t>(frame);
+  count[0] = 1;
+  if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr) < 0) {
+    return false;
+  }
+  h5::Id mem_space = h5::space(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
+  hsize_t n = 1;
+  for (hsize_t c : count) n *= c;
+  return n == 0 || H5Dread(ds, mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT, data) >= 0;
 }
 
 bool write_1d(hid_t loc, const char* name, hid_t file_type, hid_t mem_type, const void* data, hsize_t n) {
@@ -127,6 +139,19 @@ struct ClipWriter::Impl {
   h5::Id time, positions, tools, centroid, pan_pose, contacts, kinetic_energy, max_strain, interpenetrations;
   std::int64_t frames = 0;
   std::optional<Checkpoint> resumed;
+
+  /// Appends one frame to every /frames dataset.
+  void append(const FrameRecord& fr);
+  /// Writes /checkpoint's fields and frame count and flushes HDF5's buffers (no fsync).
+  void store_checkpoint(const std::vector<CheckpointField>& fields, std::int64_t frame_count);
+  /// Writes frames [0, cp.frame_count) of `from` as a bake would have, with `from`'s checkpoint.
+  /// Nothing is flushed past the schedule (a flush moves where HDF5 puts the chunks), so this
+  /// file replaces `from` only at its next checkpoint; until then `from` is what a crash keeps.
+  void replay(const Impl& from, const Checkpoint& cp, const std::function<bool(std::int64_t frames)>& checkpoint_after);
+  /// After a durable checkpoint of a replayed file: renames it onto the partial it replaces.
+  void take_the_partials_place();
+
+  std::filesystem::path replaces;  ///< the partial this file will replace; empty once it has
 
   void open_frame_datasets() {
     auto open = [&](const char* p) {
@@ -237,8 +262,10 @@ const ClipHeader& ClipWriter::header() const { return impl_->header; }
 std::int64_t ClipWriter::frame_count() const { return impl_->frames; }
 const std::optional<Checkpoint>& ClipWriter::resumed_checkpoint() const { return impl_->resumed; }
 
-void ClipWriter::append(const FrameRecord& fr) {
-  Impl& m = *impl_;
+void ClipWriter::append(const FrameRecord& fr) { impl_->append(fr); }
+
+void ClipWriter::Impl::append(const FrameRecord& fr) {
+  Impl& m = *this;
   const auto P = static_cast<std::size_t>(m.header.mass_count());
   const auto T = static_cast<std::size_t>(m.header.tool_count);
   if (fr.positions.size() != P * 3 || fr.tools.size() != T * 3) {
@@ -268,6 +295,11 @@ void ClipWriter::close() {
     id->reset();
   }
   const bool closed = H5Fclose(m.file.release()) >= 0;
+  if (!m.replaces.empty()) {  // a replayed copy with nothing past its partial's last checkpoint
+    std::error_code ec;
+    std::filesystem::remove(m.path, ec);
+    m.path = std::exchange(m.replaces, {});
+  }
   if (!flushed || !closed) fail_write(m.path, "", "cannot flush the file to disk");
 }
 
@@ -277,17 +309,31 @@ void ClipWriter::write_checkpoint(const Checkpoint& cp) {
     throw UserError(ExitCode::kRuntime, Diagnostic{m.path.string(), 0, 0, "/checkpoint",
                                                    "checkpoint frame count does not match the frames written", ""});
   }
+  m.store_checkpoint(cp.fields, cp.frame_count);
+  // On disk, not only in the page cache: a power cut after this still resumes from here.
+  std::string error;
+  if (!sync_to_disk(m.path, error)) fail_write(m.path, "/checkpoint", "cannot flush the checkpoint to disk: " + error);
+  m.take_the_partials_place();
+}
+
+void ClipWriter::Impl::store_checkpoint(const std::vector<CheckpointField>& fields, std::int64_t frame_count) {
+  Impl& m = *this;
   const hid_t f = m.file.get();
-  h5::Id g =
-      H5Lexists(f, "/checkpoint", H5P_DEFAULT) > 0
-          ? h5::group(H5Gopen2(f, "/checkpoint", H5P_DEFAULT))
-          : h5::group(H5Gcreate2(f, "/checkpoint", H5P_DEFAULT, h5::untimed(H5P_GROUP_CREATE).get(), H5P_DEFAULT));
+  h5::Id g;
+  if (H5Lexists(f, "/checkpoint", H5P_DEFAULT) > 0) {
+    g = h5::group(H5Gopen2(f, "/checkpoint", H5P_DEFAULT));
+  } else {
+    // Fields keep their creation order, so a resumed bake creates them again in the same order.
+    h5::Id gcpl = h5::untimed(H5P_GROUP_CREATE);
+    H5Pset_link_creation_order(gcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
+    g = h5::group(H5Gcreate2(f, "/checkpoint", H5P_DEFAULT, gcpl.get(), H5P_DEFAULT));
+  }
   if (!g) fail_write(m.path, "/checkpoint", "cannot create the checkpoint group");
   // Mark the checkpoint invalid while its fields change, so a crash mid-way is never resumed from.
   if (!h5::write_attr(g.get(), "frame_count", static_cast<std::int64_t>(-1))) {
     fail_write(m.path, "/checkpoint", "cannot write the checkpoint");
   }
-  for (const CheckpointField& field : cp.fields) {
+  for (const CheckpointField& field : fields) {
     const bool is_u64 = !field.u64.empty() || field.f64.empty();
     const std::size_t n = is_u64 ? field.u64.size() : field.f64.size();
     const int cols = field.columns > 1 && n % static_cast<std::size_t>(field.columns) == 0 ? field.columns : 1;
@@ -314,12 +360,9 @@ void ClipWriter::write_checkpoint(const Checkpoint& cp) {
       fail_write(m.path, "/checkpoint/" + field.name, "cannot write the checkpoint field");
     }
   }
-  if (!h5::write_attr(g.get(), "frame_count", cp.frame_count) || H5Fflush(f, H5F_SCOPE_GLOBAL) < 0) {
+  if (!h5::write_attr(g.get(), "frame_count", frame_count) || H5Fflush(f, H5F_SCOPE_GLOBAL) < 0) {
     fail_write(m.path, "/checkpoint", "cannot write the checkpoint");
   }
-  // On disk, not only in the page cache: a power cut after this still resumes from here.
-  std::string error;
-  if (!sync_to_disk(m.path, error)) fail_write(m.path, "/checkpoint", "cannot flush the checkpoint to disk: " + error);
 }
 
 namespace {
@@ -341,12 +384,18 @@ Checkpoint read_checkpoint_group(const std::filesystem::path& path, hid_t file) 
   cp.frame_count = *frames;
   H5G_info_t info{};
   if (H5Gget_info(g.get(), &info) < 0) fail_resume(path, "/checkpoint", "cannot list the checkpoint fields");
+  // In the simulator's order where the file tracks it; clips of older bakes list names alphabetically.
+  const h5::Id gcpl = h5::plist(H5Gget_create_plist(g.get()));
+  unsigned order_flags = 0;
+  const H5_index_t index =
+      gcpl && H5Pget_link_creation_order(gcpl.get(), &order_flags) >= 0 && (order_flags & H5P_CRT_ORDER_INDEXED) != 0
+          ? H5_INDEX_CRT_ORDER
+          : H5_INDEX_NAME;
   for (hsize_t i = 0; i < info.nlinks; ++i) {
-    // Creation order is not tracked, so names come in alphabetical order; the caller matches by name.
-    const ssize_t len = H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+    const ssize_t len = H5Lget_name_by_idx(g.get(), ".", index, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
     if (len < 0) fail_resume(path, "/checkpoint", "cannot list the checkpoint fields");
     std::string name(static_cast<std::size_t>(len) + 1, '\0');
-    H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(), H5P_DEFAULT);
+    H5Lget_name_by_idx(g.get(), ".", index, H5_ITER_INC, i, name.data(), name.size(), H5P_DEFAULT);
     name.resize(static_cast<std::size_t>(len));
     h5::Id ds = h5::dataset(H5Dopen2(g.get(), name.c_str(), H5P_DEFAULT));
     if (!ds) fail_resume(path, "/checkpoint/" + name, "cannot open the checkpoint field");
@@ -371,43 +420,29 @@ Checkpoint read_checkpoint_group(const std::filesystem::path& path, hid_t file) 
   return cp;
 }
 
-}  // namespace
-
-ClipWriter ClipWriter::resume(const std::filesystem::path& path) {
+/// Opens an unfinished clip read-only with its /frames datasets, checking it is one.
+std::unique_ptr<ClipWriter::Impl> open_partial(const std::filesystem::path& path) {
   h5::silence_errors();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) fail_resume(path, "", "there is no partial clip to resume");
   if (H5Fis_hdf5(path.c_str()) <= 0) fail_resume(path, "", "the partial clip is not an HDF5 file");
-  auto impl = std::make_unique<Impl>();
+  auto impl = std::make_unique<ClipWriter::Impl>();
   impl->path = path;
-  impl->file = h5::file(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+  impl->file = h5::file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   if (!impl->file) fail_resume(path, "", "cannot open the partial clip (it may be damaged): " + h5::last_error());
   const hid_t f = impl->file.get();
   if (h5::read_attr_string(f, "format").value_or("") != kFormat) fail_resume(path, "/", "not a noodlepan clip");
   if (h5::read_attr_int(f, "complete").value_or(0) != 0) fail_resume(path, "/", "the clip is already complete");
-  ClipHeader& h = impl->header;
-  h.generator = h5::read_attr_string(f, "generator").value_or("");
-  h.scene_yaml = h5::read_attr_string(f, "scene_yaml").value_or("");
-  h.seed = h5::read_attr_uint(f, "seed").value_or(0);
-  h.fps = h5::read_attr_double(f, "fps").value_or(0.0);
-  if (H5Lexists(f, "pan", H5P_DEFAULT) > 0) {
-    h5::Id pan = h5::group(H5Gopen2(f, "/pan", H5P_DEFAULT));
-    h.pan_radius_m = pan ? h5::read_attr_double(pan.get(), "radius_m").value_or(0.0) : 0.0;
-    h.wall_height_m = pan ? h5::read_attr_double(pan.get(), "wall_height_m").value_or(0.0) : 0.0;
-  }
   impl->open_frame_datasets();
-  h.tool_radius_m = h5::read_attr_double(impl->tools.get(), "radius_m").value_or(0.0);
-  Checkpoint cp = read_checkpoint_group(path, f);
-  for (h5::Id* id : {&impl->time, &impl->positions, &impl->tools, &impl->centroid, &impl->pan_pose, &impl->contacts,
-                     &impl->kinetic_energy, &impl->max_strain, &impl->interpenetrations}) {
-    const std::vector<hsize_t> d = h5::dims(id->get());
-    if (d.empty() || static_cast<std::int64_t>(d[0]) < cp.frame_count) {
-      fail_resume(path, "/frames", "the partial clip holds fewer frames than its checkpoint");
-    }
-    if (!truncate_rows(id->get(), cp.frame_count)) fail_write(path, "/frames", "cannot drop frames after the checkpoint");
-  }
-  const std::vector<hsize_t> pd = h5::dims(impl->positions.get());
-  const std::vector<hsize_t> td = h5::dims(impl->tools.get());
+  return impl;
+}
+
+/// The topology half of a partial clip's header: strand offsets, diameters, tool count.
+void read_partial_topology(const ClipWriter::Impl& m, ClipHeader& h) {
+  const std::filesystem::path& path = m.path;
+  const hid_t f = m.file.get();
+  const std::vector<hsize_t> pd = h5::dims(m.positions.get());
+  const std::vector<hsize_t> td = h5::dims(m.tools.get());
   h5::Id offsets = h5::dataset(H5Dopen2(f, "/topology/strand_offsets", H5P_DEFAULT));
   if (!offsets || pd.size() != 3 || td.size() != 3) fail_resume(path, "/topology", "the partial clip is damaged");
   const std::vector<hsize_t> od = h5::dims(offsets.get());
@@ -425,9 +460,95 @@ ClipWriter ClipWriter::resume(const std::filesystem::path& path) {
        H5Dread(diameters.get(), H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, h.diameter_m.data()) < 0)) {
     fail_resume(path, "/topology/diameter_m", "the partial clip is damaged");
   }
-  impl->frames = cp.frame_count;
-  impl->resumed = std::move(cp);
-  return ClipWriter(std::move(impl));
+}
+
+PartialClip read_partial(const ClipWriter::Impl& m) {
+  const hid_t f = m.file.get();
+  PartialClip p;
+  ClipHeader& h = p.header;
+  h.generator = h5::read_attr_string(f, "generator").value_or("");
+  h.scene_yaml = h5::read_attr_string(f, "scene_yaml").value_or("");
+  h.seed = h5::read_attr_uint(f, "seed").value_or(0);
+  h.fps = h5::read_attr_double(f, "fps").value_or(0.0);
+  if (H5Lexists(f, "pan", H5P_DEFAULT) > 0) {
+    h5::Id pan = h5::group(H5Gopen2(f, "/pan", H5P_DEFAULT));
+    h.pan_radius_m = pan ? h5::read_attr_double(pan.get(), "radius_m").value_or(0.0) : 0.0;
+    h.wall_height_m = pan ? h5::read_attr_double(pan.get(), "wall_height_m").value_or(0.0) : 0.0;
+  }
+  h.tool_radius_m = h5::read_attr_double(m.tools.get(), "radius_m").value_or(0.0);
+  p.checkpoint = read_checkpoint_group(m.path, f);
+  for (const h5::Id* id : {&m.time, &m.positions, &m.tools, &m.centroid, &m.pan_pose, &m.contacts, &m.kinetic_energy,
+                           &m.max_strain, &m.interpenetrations}) {
+    const std::vector<hsize_t> d = h5::dims(id->get());
+    if (d.empty() || static_cast<std::int64_t>(d[0]) < p.checkpoint.frame_count) {
+      fail_resume(m.path, "/frames", "the partial clip holds fewer frames than its checkpoint");
+    }
+  }
+  read_partial_topology(m, h);
+  return p;
+}
+
+/// Reads frame `f` of the partial clip `from` into `r`, whose spans point at `positions`/`tools`.
+void read_frame(const ClipWriter::Impl& from, std::int64_t f, FrameRecord& r, std::vector<float>& positions,
+                std::vector<float>& tools) {
+  const bool ok = read_row(from.time.get(), H5T_NATIVE_DOUBLE, f, &r.time_s) &&
+                  read_row(from.positions.get(), H5T_NATIVE_FLOAT, f, positions.data()) &&
+                  read_row(from.tools.get(), H5T_NATIVE_FLOAT, f, tools.data()) &&
+                  read_row(from.centroid.get(), H5T_NATIVE_FLOAT, f, r.centroid.data()) &&
+                  read_row(from.pan_pose.get(), H5T_NATIVE_DOUBLE, f, r.pan_pose.data()) &&
+                  read_row(from.contacts.get(), H5T_NATIVE_INT32, f, &r.contacts) &&
+                  read_row(from.kinetic_energy.get(), H5T_NATIVE_DOUBLE, f, &r.kinetic_energy) &&
+                  read_row(from.max_strain.get(), H5T_NATIVE_FLOAT, f, &r.max_strain) &&
+                  read_row(from.interpenetrations.get(), H5T_NATIVE_INT32, f, &r.interpenetrations);
+  if (!ok) fail_resume(from.path, "/frames", "cannot read frame " + std::to_string(f) + " of the partial clip");
+}
+
+}  // namespace
+
+PartialClip read_partial_clip(const std::filesystem::path& path) { return read_partial(*open_partial(path)); }
+
+ClipWriter ClipWriter::resume(const std::filesystem::path& path,
+                              const std::function<bool(std::int64_t frames)>& checkpoint_after) {
+  const std::unique_ptr<Impl> from = open_partial(path);
+  PartialClip p = read_partial(*from);
+  std::filesystem::path rebuilt = path;
+  rebuilt += ".resume";
+  ClipWriter w = create(rebuilt, p.header);
+  try {
+    w.impl_->replay(*from, p.checkpoint, checkpoint_after);
+  } catch (...) {
+    w.close();
+    std::error_code ec;
+    std::filesystem::remove(rebuilt, ec);
+    throw;
+  }
+  w.impl_->resumed = std::move(p.checkpoint);
+  return w;
+}
+
+void ClipWriter::Impl::replay(const Impl& from, const Checkpoint& cp,
+                              const std::function<bool(std::int64_t frames)>& checkpoint_after) {
+  std::vector<float> position_rows(static_cast<std::size_t>(header.mass_count()) * 3);
+  std::vector<float> tool_rows(static_cast<std::size_t>(header.tool_count) * 3);
+  FrameRecord r;
+  r.positions = position_rows;
+  r.tools = tool_rows;
+  for (std::int64_t f = 0; f < cp.frame_count; ++f) {
+    read_frame(from, f, r, position_rows, tool_rows);
+    append(r);
+    // The fields' values are the last checkpoint's; what matters is that HDF5 allocates and
+    // flushes at the same frames as the bake that wrote them.
+    if (checkpoint_after(frames)) store_checkpoint(cp.fields, frames);
+  }
+  replaces = from.path;
+}
+
+void ClipWriter::Impl::take_the_partials_place() {
+  if (replaces.empty()) return;
+  std::error_code ec;
+  std::filesystem::rename(path, replaces, ec);
+  if (ec) fail_write(path, "", "cannot replace the partial clip " + replaces.string() + ": " + ec.message());
+  path = std::exchange(replaces, {});
 }
 
 void ClipWriter::finalize() {
@@ -461,6 +582,7 @@ void ClipWriter::finalize() {
     fail_write(m.path, "/", "cannot mark the clip complete");
   }
   g.reset();
+  m.take_the_partials_place();
   close();
 }
 

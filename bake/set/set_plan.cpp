@@ -23,10 +23,9 @@ void plan_resume(const fs::path& clip_path, const Scene& scene, bool tidy, ClipP
   plan.partial = fs::exists(partial, ec);
   if (!plan.partial || !tidy) return;
   try {
-    clip::ClipWriter w = clip::ClipWriter::resume(partial);
-    plan.resume = w.header().scene_yaml == scene.text;
-    plan.resume_frame = w.frame_count();
-    w.close();
+    const clip::PartialClip p = clip::read_partial_clip(partial);
+    plan.resume = p.header.scene_yaml == scene.text;
+    plan.resume_frame = p.checkpoint.frame_count;
   } catch (const UserError&) {
     plan.resume = false;
   }

@@ -17,6 +17,7 @@
 #include <thread>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -279,6 +280,31 @@ TEST_CASE("bake simulate: interrupted (exit 130 with a checkpoint) then --resume
   require_same_datasets(dir / "full.h5", out);
 }
 
+std::string bytes_of(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// A cluster task cancelled moments after it starts stops at frame 1 or 2; its resumed clip must
+// still be byte for byte the clip of a bake that never stopped (the set's files are compared so).
+TEST_CASE("bake simulate: stopped after frame 1, 2, 6 or 11, --resume writes the same bytes as one run") {
+  np::test::TempDir dir("e2e-sim");
+  const auto scene = dir.write("s.yaml", tiny_scene());
+  REQUIRE(run_command({bake(), "simulate", scene.string(), "-o", (dir / "full.h5").string(), "-q"}).exit_code == 0);
+  const std::string whole = bytes_of(dir / "full.h5");
+  for (const int stop : {1, 2, 6, 11}) {
+    INFO("interrupted after frame " << stop);
+    const auto out = (dir / ("c" + std::to_string(stop) + ".h5")).string();
+    auto r = run_command({bake(), "simulate", scene.string(), "-o", out, "-q"}, 60.0,
+                         {"NP_TEST_INTERRUPT_AFTER_FRAMES=" + std::to_string(stop)});
+    REQUIRE(r.exit_code == 130);
+    r = run_command({bake(), "simulate", scene.string(), "-o", out, "-q", "--resume"});
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(bytes_of(out) == whole);
+  }
+}
+
 TEST_CASE("bake simulate: a bake killed without warning resumes from its last periodic checkpoint") {
   np::test::TempDir dir("e2e-sim");
   const auto scene = dir.write("s.yaml", tiny_scene());
@@ -292,6 +318,7 @@ TEST_CASE("bake simulate: a bake killed without warning resumes from its last pe
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   require_same_datasets(dir / "full.h5", out);
+  CHECK(bytes_of(out) == bytes_of(dir / "full.h5"));
 }
 
 TEST_CASE("bake simulate: a real SIGINT writes a checkpoint and exits 130 and --resume finishes the clip") {

@@ -140,6 +140,73 @@ TEST_CASE("the same clip written a second later is the same bytes (no object tim
   CHECK(a == file_bytes(dir / "b.h5"));
 }
 
+/// The checkpoint a stand-in bake takes after `frames` frames of `c`: values that change with it.
+np::clip::Checkpoint checkpoint_at(std::int64_t frames) {
+  np::clip::Checkpoint cp;
+  cp.frame_count = frames;
+  cp.fields.push_back({"x", {1.0 * static_cast<double>(frames), 2.0, 3.0, 4.0, 5.0, 6.0}, {}, 3});
+  cp.fields.push_back({"step", {}, {static_cast<std::uint64_t>(frames) * 7}, 1});
+  return cp;
+}
+
+/// Appends frames [from, to) of `c` with a checkpoint after frame 0 and after every third frame.
+void bake_frames(np::clip::ClipWriter& w, const Clip& c, int from, int to) {
+  for (int f = from; f < to; ++f) {
+    w.append(frame_of(c, f));
+    if (w.frame_count() == 1 || w.frame_count() % 3 == 0) w.write_checkpoint(checkpoint_at(w.frame_count()));
+  }
+}
+
+TEST_CASE("a clip stopped after any frame and resumed is the same bytes as one written in one go") {
+  np::test::TempDir dir("clip");
+  const int frames = 12;
+  const Clip c = make_clip(frames, true);
+  const auto schedule = [](std::int64_t n) { return n == 1 || n % 3 == 0; };
+  {
+    auto w = np::clip::ClipWriter::create(dir / "whole.h5", header_of(c));
+    bake_frames(w, c, 0, frames);
+    w.write_checkpoint(checkpoint_at(frames));
+    w.finalize();
+  }
+  const std::string whole = file_bytes(dir / "whole.h5");
+  for (int stop = 1; stop < frames; ++stop) {
+    INFO("stopped after frame " << stop);
+    const auto path = dir / ("part-" + std::to_string(stop) + ".h5");
+    {
+      auto w = np::clip::ClipWriter::create(path, header_of(c));
+      bake_frames(w, c, 0, stop);
+      w.write_checkpoint(checkpoint_at(stop));  // what an interrupt writes, on or off the schedule
+      w.close();
+    }
+    auto w = np::clip::ClipWriter::resume(path, schedule);
+    REQUIRE(w.frame_count() == stop);
+    REQUIRE(w.resumed_checkpoint()->find("step")->u64 ==
+            std::vector<std::uint64_t>{static_cast<std::uint64_t>(stop) * 7});
+    bake_frames(w, c, stop, frames);
+    w.write_checkpoint(checkpoint_at(frames));
+    w.finalize();
+    CHECK(file_bytes(path) == whole);
+    CHECK_FALSE(std::filesystem::exists(path.string() + ".resume"));
+  }
+}
+
+TEST_CASE("read_partial_clip reads an unfinished clip's header and checkpoint and changes nothing") {
+  np::test::TempDir dir("clip");
+  const Clip c = make_clip(4);
+  const auto path = dir / "p.h5";
+  {
+    auto w = np::clip::ClipWriter::create(path, header_of(c));
+    bake_frames(w, c, 0, 4);
+    w.close();
+  }
+  const std::string before = file_bytes(path);
+  const np::clip::PartialClip p = np::clip::read_partial_clip(path);
+  CHECK(p.checkpoint.frame_count == 3);
+  CHECK(p.header.scene_yaml == c.scene_yaml);
+  CHECK(p.header.strand_offsets == c.strand_offsets);
+  CHECK(file_bytes(path) == before);
+}
+
 TEST_CASE("a clip without tools and without frames round-trips") {
   np::test::TempDir dir("clip");
   Clip c = make_clip(0);
@@ -198,7 +265,7 @@ TEST_CASE("resume drops frames after the last checkpoint and continues identical
   REQUIRE(e.code() == np::ExitCode::kBadInput);
   REQUIRE(std::string(e.what()).find("--resume") != std::string::npos);
 
-  auto w = np::clip::ClipWriter::resume(path);
+  auto w = np::clip::ClipWriter::resume(path, [](std::int64_t) { return false; });
   REQUIRE(w.frame_count() == 3);
   REQUIRE(w.resumed_checkpoint().has_value());
   const np::clip::Checkpoint& got = *w.resumed_checkpoint();
@@ -250,12 +317,12 @@ TEST_CASE("resume refuses a file without a checkpoint or a finished clip") {
     w.append(frame_of(c, 0));
     w.close();
   }
-  np::UserError e = expect_user_error([&] { np::clip::ClipWriter::resume(path); });
+  np::UserError e = expect_user_error([&] { np::clip::ClipWriter::resume(path, [](std::int64_t) { return false; }); });
   REQUIRE(e.code() == np::ExitCode::kBadInput);
   REQUIRE(std::string(e.what()).find("no checkpoint") != std::string::npos);
 
   np::clip::write_clip(c, (dir / "done.h5").string());
-  e = expect_user_error([&] { np::clip::ClipWriter::resume(dir / "done.h5"); });
+  e = expect_user_error([&] { np::clip::ClipWriter::resume(dir / "done.h5", [](std::int64_t) { return false; }); });
   REQUIRE(std::string(e.what()).find("already complete") != std::string::npos);
 }
 
