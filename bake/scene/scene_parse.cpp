@@ -196,6 +196,9 @@ void read_solver(MapReader r, sim::SolverSpec& s) {
   s.substeps = static_cast<int>(r.integer("substeps", s.substeps, 1, kMaxSubsteps));
   s.iterations = static_cast<int>(r.integer("iterations", s.iterations, 1, kMaxSubsteps));
   s.gravity_m_s2 = r.number("gravity_m_s2", s.gravity_m_s2, Range::non_negative());
+  s.rest = r.boolean("rest", s.rest);
+  s.rest_speed_m_s = r.number("rest_speed_m_s", s.rest_speed_m_s, Range::positive());
+  s.rest_after_s = r.number("rest_after_s", s.rest_after_s, Range::positive());
   r.finish();
 }
 

@@ -20,6 +20,7 @@ add_library(np_sim
   pan.cpp
   pan_motion.cpp
   stats.cpp
+  rest.cpp
   step.cpp
 )
 target_include_directories(np_sim PUBLIC ${PROJECT_SOURCE_DIR})

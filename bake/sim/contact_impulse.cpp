@@ -82,6 +82,12 @@ inline std::uint8_t pins(const Model& m, const State& st, const Scratch::Impl& w
   return a ? 0x3 : 0xc;
 }
 
+// A resting noodle's side of a contact is held like a pinned one: the moving side takes the
+// whole correction (rest.cpp; both sides resting is no contact).
+inline std::uint8_t resting_pins(const Scratch::Impl& w, Eigen::Index ia, Eigen::Index ib) {
+  return static_cast<std::uint8_t>((w.asleep[uz(ia)] != 0 ? 0x3 : 0) | (w.asleep[uz(ib)] != 0 ? 0xc : 0));
+}
+
 [[gnu::always_inline]] inline void apply2(Eigen::Matrix3Xd& q, Eigen::Index i, double s, double w0, double w1,
                                           const Eigen::Vector3d& dir, double magnitude) {
   q.col(i) += (w0 * (1.0 - s) * magnitude) * dir;
@@ -384,7 +390,8 @@ void impulse_positions(const Model& m, State& st, Scratch::Impl& w, ContactPasse
     ActiveContact& a = active_begin(w, g)[w.active_count[uz(g)].n++];
     // The approach speed before any response of this substep (velocities change only later).
     a.vn_pre = n.dot(lerp(st.v, c.ia, c.s) - lerp(st.v, c.ib, c.t));
-    c.pinned = pins(m, st, w, c.ia, c.ib, n);
+    c.pinned = resting_pins(w, c.ia, c.ib);
+    if (c.pinned == 0) c.pinned = pins(m, st, w, c.ia, c.ib, n);
     a.c = c;
     a.k = static_cast<std::int32_t>(k);
     ++w.workers[uz(worker)].count;

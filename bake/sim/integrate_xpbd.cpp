@@ -13,8 +13,8 @@
 namespace np::sim {
 namespace {
 
-// One substep of the strands s0 .. s0 + n - 1 (n <= 4), one per vector lane (lanes past n
-// repeat strand s0 and are not written back): integration, then every stretch link, then
+// One substep of the strands `strand[0 .. n - 1]` (n <= 4), one per vector lane (lanes past n
+// repeat strand[0] and are not written back): integration, then every stretch link, then
 // every bend link, as XPBD distance constraints C = |x_b - x_a| - rest with compliance (equal
 // masses; a degenerate link is left alone and its direction set to zero), then the velocities
 // and the damping along the links' last directions. All noodles have the same number of
@@ -30,14 +30,14 @@ using lanes::V4;
 using lanes::M4;
 
 NP_LANES_CLONES
-void lanes_substep(const Model& m, State& st, Scratch::Impl& w, int s0, int n, double* buf) {
+void lanes_substep(const Model& m, State& st, Scratch::Impl& w, const std::int32_t* strand, int n, double* buf) {
   const double h = m.h_s;
   const int count = m.strand_offsets[1] - m.strand_offsets[0];
   const int links = count - 1;
   const bool bend = m.spec.noodles.bend_stiffness > 0.0;
   int p0[4], g0[4];
   for (int j = 0; j < 4; ++j) {
-    const int s = j < n ? s0 + j : s0;
+    const int s = j < n ? strand[j] : strand[0];
     p0[j] = m.strand_offsets[uz(s)];
     g0[j] = m.segment_offsets[uz(s)];
   }
@@ -127,12 +127,15 @@ void lanes_substep(const Model& m, State& st, Scratch::Impl& w, int s0, int n, d
 }  // namespace
 
 void integrate_xpbd(const Model& m, State& st, Scratch::Impl& w) {
-  const int batches = (m.strands + kBatch - 1) / kBatch;
+  // The noodles not at rest (all of them without solver.rest), four at a time; resting ones
+  // keep their positions, and x_prev and x_pred equal to them (update_rest).
+  const auto awake = static_cast<int>(w.awake_strands.size());
+  const int batches = (awake + kBatch - 1) / kBatch;
   w.pool.run(batches, [&](int worker, std::int64_t b, std::int64_t e) {
     double* buf = w.workers[uz(worker)].xpbd_lanes.data()->v;
     for (auto k = b; k < e; ++k) {
-      const int s0 = static_cast<int>(k) * kBatch;
-      lanes_substep(m, st, w, s0, std::min(kBatch, m.strands - s0), buf);
+      const int first = static_cast<int>(k) * kBatch;
+      lanes_substep(m, st, w, w.awake_strands.data() + first, std::min(kBatch, awake - first), buf);
     }
   }, 8);
 }

@@ -141,6 +141,10 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   mass_bin.assign(uz(P), 0);
   hot_mass.assign(uz(P), 0);
   hot_strands.reserve(uz(model.strands));
+  asleep.assign(uz(P), 0);
+  wake.assign(uz(model.strands), 0);
+  awake_strands.reserve(uz(model.strands));
+  for (std::int32_t s = 0; s < model.strands; ++s) awake_strands.push_back(s);
   aabb.resize(G);
   grow.resize(G);
   sphere.resize(G);

@@ -48,6 +48,8 @@ struct State {
   Eigen::Matrix3Xd tool_aux;          ///< [3 x T] tool path state (random walk heading, ...)
   std::array<std::uint64_t, 4> rng{}; ///< the simulation's own RNG state
   std::int64_t step = 0;              ///< steps taken since t = 0
+  /// [S] steps each noodle has stayed slow (capped once it rests; rest.cpp); all 0 without rest.
+  std::vector<std::uint64_t> calm;
 };
 
 /// Calls `f(name, std::span<double>)` for every float64 field of `state` and
@@ -70,6 +72,7 @@ struct Stats {
   float max_strain = 0.0f;             ///< max |l - l0| / l0 over segments
   std::int32_t interpenetrations = 0;  ///< non-neighbour segment pairs closer than D/2
   bool finite = true;                  ///< false if any position or velocity is NaN/Inf
+  std::int32_t resting_masses = 0;     ///< masses of the noodles at rest this step (solver.rest)
 };
 
 /// Reused buffers (broad-phase grid, contact lists, per-worker buffers) and the worker threads.

@@ -81,6 +81,7 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, doubl
   // the pairs within D + q_a + q_b (q: each segment's listed reach, w.cache.ref[g].reach).
   const bool compact = w.cache.compact;
   auto q = [&](std::int32_t g) { return w.cache.ref[uz(g)].reach; };
+  const std::uint8_t* asleep = w.asleep.data();
   // Bounding spheres at the step's start, grown by the segments' reach.
   segment_spheres(m, st.x, w, [&](std::int64_t g, Eigen::Index) { return w.reach[uz(g)]; });
   for (auto& wb : w.workers) wb.contacts.clear(), wb.pairs.clear();
@@ -105,6 +106,9 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, doubl
       if (spheres_apart(sa, sb, D) &&
           (!compact || spheres_apart(sa, sb, D + q(pr.a) + q(pr.b) - sa.reach - sb.reach)))
         return false;
+      // Two resting noodles do not move against each other (rest.cpp): no contact, unless the
+      // pair list is being compacted (it keeps the pair for when one wakes).
+      if (!compact && (asleep[sa.mass] & asleep[sb.mass]) != 0) return false;
       pa = st.x.data() + 3 * sa.mass;
       pb = st.x.data() + 3 * sb.mass;
       return true;
@@ -123,6 +127,7 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, doubl
       if (compact) {
         const double lim = D + q(pr.a) + q(pr.b);
         if (d2 < lim * lim) listed.push_back(pr);
+        if ((asleep[ia] & asleep[ib]) != 0) return;
       }
       const double keep = D + reach;
       if (d2 >= keep * keep) return;

@@ -148,6 +148,7 @@ State initial_state(const Model& m) {
   st.tool = Eigen::Matrix3Xd::Zero(3, m.tools);
   st.tool_aux = Eigen::Matrix3Xd::Zero(3, m.tools);
   st.step = 0;
+  st.calm.assign(uz(m.strands), 0);
   Rng::seed(st.rng, m.spec.seed);
   Rng rng(st.rng);
 

@@ -239,6 +239,12 @@ struct Scratch::Impl {
   std::vector<std::uint8_t> hot_mass;
   std::vector<std::int32_t> hot_strands;  ///< noodles with a mass faster than D a step (step.cpp);
                                           ///< hot_mass marks theirs, or none
+  /// [P] 1: the mass's noodle rests this step (rest.cpp): held still, no contact with another
+  /// resting noodle, the fixed side of its contacts with moving ones.
+  std::vector<std::uint8_t> asleep;
+  std::int64_t resting_masses = 0;          ///< masses asleep marks
+  std::vector<std::uint8_t> wake;           ///< [S] 1: a resting noodle a fast one touches (rest.cpp)
+  std::vector<std::int32_t> awake_strands;  ///< the noodles not at rest, ascending (XPBD integrates these)
   std::vector<ActiveContact> active;   ///< per group, from its first contact's index: the
                                        ///< contacts the position passes of this substep acted
                                        ///< on, in the order they became active

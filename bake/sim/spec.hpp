@@ -138,6 +138,13 @@ struct SolverSpec {
   int substeps = 4;                ///< substeps per step
   int iterations = 1;              ///< constraint iterations per substep (XPBD)
   double gravity_m_s2 = 9.81;      ///< |g|, along -z
+  /// Impulse contact model, opt-in: a noodle whose masses all stay slower than `rest_speed_m_s`
+  /// for `rest_after_s` rests (held still, its contacts with other resting noodles not solved)
+  /// until a tool comes near, a faster noodle touches it, or the pan moves. false (the default):
+  /// every noodle is simulated every step.
+  bool rest = false;
+  double rest_speed_m_s = 0.01;
+  double rest_after_s = 0.25;
 };
 
 /// Everything the simulation needs, as the scene file states it.

@@ -15,11 +15,13 @@ void visit_state(S& s, F& f) {
   f("rng", std::span<U>(s.rng.data(), s.rng.size()));
   static_assert(sizeof(std::int64_t) == sizeof(std::uint64_t));
   f("step", std::span<U>(reinterpret_cast<U*>(&s.step), 1));
+  f("calm", std::span<U>(s.calm.data(), s.calm.size()));
 }
 }  // namespace detail
 
 // A new State member must be added to visit_state above, then this size updated.
-static_assert(sizeof(State) == 4 * sizeof(Eigen::Matrix3Xd) + 4 * sizeof(std::uint64_t) + sizeof(std::int64_t),
+static_assert(sizeof(State) == 4 * sizeof(Eigen::Matrix3Xd) + 4 * sizeof(std::uint64_t) + sizeof(std::int64_t) +
+                                   sizeof(std::vector<std::uint64_t>),
               "State changed: add the new field to detail::visit_state");
 
 template <class F>

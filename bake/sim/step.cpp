@@ -80,6 +80,7 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
   PhaseClock clock(w);
   w.last_contacts = 0;  // the most contacts any substep resolved
   tool_candidates(m, st, w);  // segments a tool can reach this step
+  update_rest(m, st, w);      // which noodles rest this step
   clock.mark(kTools);
   // While the pile falls (for the thesis model: while anything moves more than D in a step),
   // contacts or candidate pairs are found every substep (see each branch).
@@ -136,6 +137,7 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
     for (int k = 0; k < m.substeps; ++k) {
       if (k == 0 || every_substep) {
         find_candidate_pairs(m, st, w, horizon_s, every_substep ? 0.0 : pair_cache_skin(m));
+        wake_touched(m, st, w);  // before their contacts are found
         if (w.profiling) ++w.times.broad_queries;
         clock.mark(kBroad);
         contact_candidates(m, st, w, horizon_s);  // closest points of the candidate pairs
@@ -144,6 +146,7 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
       }
       const double t_end = (static_cast<double>(st.step) * m.substeps + k + 1) * m.h_s;
       integrate(m, st, w);
+      hold_resting(m, st, w);
       clock.mark(kIntegrate);
       advance_pan(m, w, t_end);
       advance_tools(m, st, w, t_end);

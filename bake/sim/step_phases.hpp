@@ -176,6 +176,21 @@ void impulse_velocities(const Model& model, State& state, Scratch::Impl& w);
 /// positions recomputed from the new velocities.
 void thesis_response(const Model& model, State& state, Scratch::Impl& w);
 
+// ---- rest (rest.cpp) ----
+/// solver.rest applies: the impulse contact model with rest on.
+bool rest_enabled(const Model& model);
+/// Steps a noodle must stay slower than solver.rest_speed_m_s before it rests.
+std::uint64_t rest_steps(const Model& model);
+/// At the step's start, after tool_candidates: counts each noodle's slow steps (state.calm) and
+/// marks the resting ones' masses (w.asleep, w.resting_masses). A noodle near a tool, or any
+/// noodle while the pan moves, is awake.
+void update_rest(const Model& model, State& state, Scratch::Impl& w);
+/// After the candidate pairs are found, before their contacts: wakes every resting noodle a
+/// candidate pair joins to a noodle faster than twice the rest speed.
+void wake_touched(const Model& model, State& state, Scratch::Impl& w);
+/// After integration: resting masses back where the substep started, at zero velocity.
+void hold_resting(const Model& model, State& state, Scratch::Impl& w);
+
 // ---- pan (pan.cpp), SPEC A5 ----
 /// Projects every mass above the floor (z >= noodle radius) and inside the wall; then, for
 /// every mass, v += (x - x_pred) / h (this substep's position corrections become velocity) and

@@ -1,7 +1,11 @@
 // bench_sim: wall time of the noodle simulation on the scenes, as CSV.
-//   bench_sim [--quick] [--threads N] [--phases] [--substeps N] [--steps-per-frame N] [SCENE_FILTER]
-// Columns: scene,threads,masses,steps,wall_s,ns_per_mass_step,interpenetrations,hash
-// (interpenetrations = the max over all recorded frames, hash = state_hash at the end).
+//   bench_sim [--quick] [--threads N] [--phases] [--rest on|off] [--substeps N] [--steps-per-frame N]
+//             [SCENE_FILTER]
+// Columns: scene,threads,rest,masses,steps,wall_s,ns_per_mass_step,awake_share,interpenetrations,hash
+// (awake_share = the mean over steps of the share of masses not at rest (solver.rest),
+// interpenetrations = the max over all recorded frames, hash = state_hash at the end).
+// "serving" is configs/serving.yaml's portion (450 x 25) with bench_sim's two chopsticks;
+// "200x24-still" has no chopsticks (a pile that lands and lies: what solver.rest is for).
 // --phases adds, on stderr, where the time went: phase,scene,threads,name,seconds,share.
 // --substeps and --steps-per-frame override the library's default solver settings (to explore).
 // Scenes are built as ModelSpec here, with the library's default solver settings.
@@ -48,6 +52,15 @@ std::vector<Scene> scenes(bool quick) {
   out.push_back({"200x24", base("200x24", 200, 24, d)});
   ModelSpec big = base("1000x40", 1000, 40, quick ? 1.0 : d);
   out.push_back({"1000x40", big});
+  ModelSpec still = base("200x24-still", 200, 24, d);  // no chopsticks: the pile lands and lies
+  still.tools.clear();
+  out.push_back({"200x24-still", still});
+  ModelSpec serving = base("serving", 450, 25, quick ? 2.0 : 8.0);
+  serving.pan.radius_m = 0.1625;
+  serving.noodles.length_m = 0.25;
+  serving.noodles.mass_kg = 0.00089;
+  serving.solver.iterations = 2;
+  out.push_back({"serving", serving});
   return out;
 }
 
@@ -58,23 +71,28 @@ int main(int argc, char** argv) {
   bool phases = false;
   int substeps = 0;
   int steps_per_frame = 0;
+  int rest = -1;  // -1: the library's default
   std::string filter;
   std::vector<int> thread_counts = {1, 2};
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) quick = true;
     else if (std::strcmp(argv[i], "--phases") == 0) phases = true;
     else if (std::strcmp(argv[i], "--substeps") == 0 && i + 1 < argc) substeps = std::atoi(argv[++i]);
+    else if (std::strcmp(argv[i], "--rest") == 0 && i + 1 < argc) rest = std::strcmp(argv[++i], "off") == 0 ? 0 : 1;
     else if (std::strcmp(argv[i], "--steps-per-frame") == 0 && i + 1 < argc) steps_per_frame = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--help") == 0) {
-      std::printf("usage: bench_sim [--quick] [--threads N] [--phases] [--substeps N] [--steps-per-frame N] [SCENE_FILTER]\n");
+      std::printf(
+          "usage: bench_sim [--quick] [--threads N] [--phases] [--rest on|off] [--substeps N] "
+          "[--steps-per-frame N] [SCENE_FILTER]\n");
       return 0;
     } else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) thread_counts = {std::atoi(argv[++i])};
     else filter = argv[i];
   }
-  std::printf("scene,threads,masses,steps,wall_s,ns_per_mass_step,interpenetrations,hash\n");
+  std::printf("scene,threads,rest,masses,steps,wall_s,ns_per_mass_step,awake_share,interpenetrations,hash\n");
   for (Scene& sc : scenes(quick)) {
     if (!filter.empty() && std::string(sc.name).find(filter) == std::string::npos) continue;
     if (substeps > 0) sc.spec.solver.substeps = substeps;
+    if (rest >= 0) sc.spec.solver.rest = rest == 1;
     if (steps_per_frame > 0) sc.spec.solver.dt_s = 1.0 / (sc.spec.fps * steps_per_frame);
     auto model = np::sim::compile_model(sc.spec);
     const int per_frame = np::sim::steps_per_frame(*model);
@@ -85,19 +103,23 @@ int main(int argc, char** argv) {
       np::sim::Stats stats;
       np::sim::set_profiling(scratch, phases);
       int worst = 0;
+      double resting = 0.0;
       const auto t0 = std::chrono::steady_clock::now();
       for (long f = 0; f < frames; ++f) {
-        for (int k = 0; k < per_frame; ++k)
+        for (int k = 0; k < per_frame; ++k) {
           np::sim::step(*model, state, scratch, stats,
                         k + 1 == per_frame ? np::sim::StatsDetail::kAll : np::sim::StatsDetail::kCheap);
+          resting += stats.resting_masses;
+        }
         worst = std::max(worst, static_cast<int>(stats.interpenetrations));
         if (!stats.finite) break;
       }
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const long steps = static_cast<long>(state.step);
       const int P = np::sim::mass_count(*model);
-      std::printf("%s,%d,%d,%ld,%.4f,%.2f,%d,%016llx\n", sc.name, threads, P, steps, wall,
-                  wall * 1e9 / (double(P) * double(std::max(steps, 1L))), worst,
+      const double awake = 1.0 - resting / (double(P) * double(std::max(steps, 1L)));
+      std::printf("%s,%d,%s,%d,%ld,%.4f,%.2f,%.3f,%d,%016llx\n", sc.name, threads, sc.spec.solver.rest ? "on" : "off",
+                  P, steps, wall, wall * 1e9 / (double(P) * double(std::max(steps, 1L))), awake, worst,
                   static_cast<unsigned long long>(np::sim::state_hash(state)));
       std::fflush(stdout);
       if (phases) {

@@ -289,7 +289,11 @@ std::string bytes_of(const fs::path& p) {
 // still be byte for byte the clip of a bake that never stopped (the set's files are compared so).
 TEST_CASE("bake simulate: stopped after frame 1, 2, 6 or 11, --resume writes the same bytes as one run") {
   np::test::TempDir dir("e2e-sim");
-  const auto scene = dir.write("s.yaml", tiny_scene());
+  std::string text = tiny_scene();
+  const bool rest = GENERATE(false, true);  // solver.rest's state (State::calm) is checkpointed too
+  if (rest) text.replace(text.find("substeps: 2}"), 12, "substeps: 2, rest: true, rest_after_s: 0.05}");
+  INFO("solver.rest: " << rest);
+  const auto scene = dir.write("s.yaml", text);
   REQUIRE(run_command({bake(), "simulate", scene.string(), "-o", (dir / "full.h5").string(), "-q"}).exit_code == 0);
   const std::string whole = bytes_of(dir / "full.h5");
   for (const int stop : {1, 2, 6, 11}) {

@@ -63,16 +63,16 @@ void check_golden(const std::string& config, std::uint64_t pinned, std::uint64_t
 
 }  // namespace
 
-TEST_CASE("golden hash: paper") { check_golden("paper.yaml", 0x15b88cd0ae335a59, 0xc59c25fc30046925); }
-TEST_CASE("golden hash: paper-thesis") { check_golden("paper-thesis.yaml", 0x4773ccf4256dc8e1, 0xc59c25fc30046925); }
-TEST_CASE("golden hash: stir") { check_golden("stir.yaml", 0x747b909206301c24, 0xd5af4a82eeda5b25); }
-TEST_CASE("golden hash: large") { check_golden("large.yaml", 0x95893457a0f82e62, 0xc59c25fc30046925); }
-TEST_CASE("golden hash: serving") { check_golden("serving.yaml", 0x7d1dd8090229d7b2, 0xd5af4a82eeda5b25); }
-TEST_CASE("golden hash: motion/circle") { check_golden("motion/circle.yaml", 0x7d1dd8090229d7b2, 0x87ef891852dfc5a3); }
+TEST_CASE("golden hash: paper") { check_golden("paper.yaml", 0xb013174ca7e1176a, 0xc59c25fc30046925); }
+TEST_CASE("golden hash: paper-thesis") { check_golden("paper-thesis.yaml", 0x400ca011f2c96712, 0xc59c25fc30046925); }
+TEST_CASE("golden hash: stir") { check_golden("stir.yaml", 0x7cde5c3741962157, 0xd5af4a82eeda5b25); }
+TEST_CASE("golden hash: large") { check_golden("large.yaml", 0x816cfc63e8b6fb39, 0xc59c25fc30046925); }
+TEST_CASE("golden hash: serving") { check_golden("serving.yaml", 0x8e81546cfed2d7c9, 0xd5af4a82eeda5b25); }
+TEST_CASE("golden hash: motion/circle") { check_golden("motion/circle.yaml", 0x8e81546cfed2d7c9, 0x87ef891852dfc5a3); }
 TEST_CASE("golden hash: motion/swing-x") {
-  check_golden("motion/swing-x.yaml", 0x7d1dd8090229d7b2, 0x531e572b7a092be9);
+  check_golden("motion/swing-x.yaml", 0x8e81546cfed2d7c9, 0x531e572b7a092be9);
 }
 TEST_CASE("golden hash: motion/swing-y") {
-  check_golden("motion/swing-y.yaml", 0x7d1dd8090229d7b2, 0x5f75d81837e22285);
+  check_golden("motion/swing-y.yaml", 0x8e81546cfed2d7c9, 0x5f75d81837e22285);
 }
-TEST_CASE("golden hash: motion/toss") { check_golden("motion/toss.yaml", 0x7d1dd8090229d7b2, 0x133ec10242cf9e1e); }
+TEST_CASE("golden hash: motion/toss") { check_golden("motion/toss.yaml", 0x8e81546cfed2d7c9, 0x133ec10242cf9e1e); }

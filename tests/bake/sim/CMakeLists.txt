@@ -9,6 +9,7 @@ np_add_test(np_sim_tests
     broadphase_test.cpp
     pair_cache_test.cpp
     step_test.cpp
+    rest_test.cpp
     integrator_test.cpp
     placement_test.cpp
     tools_test.cpp

@@ -1,0 +1,94 @@
+// solver.rest (rest.cpp): what rests, what wakes, and that rest keeps the step's promises
+// (bits for every thread count, no interpenetration at frame ends, nothing through the floor).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+#include "bake/sim/step_phases.hpp"
+#include "tests/bake/sim/scenes.hpp"
+
+namespace np::sim {
+namespace {
+
+ModelSpec with_rest(ModelSpec s) {
+  s.solver.rest = true;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("rest: a pile that lands without tools comes to rest and its resting noodles stand still", "[rest]") {
+  auto m = compile_model(with_rest(test::small_scene(30, 12)));
+  State st = initial_state(*m);
+  Scratch scratch(*m, 1);
+  auto& w = scratch.impl();
+  Stats stats;
+  for (int k = 0; k < static_cast<int>(3.0 / m->dt_s); ++k) {
+    step(*m, st, scratch, stats);
+    REQUIRE(stats.interpenetrations == 0);
+  }
+  INFO("resting " << stats.resting_masses << " of " << m->masses);
+  CHECK(stats.resting_masses > m->masses / 2);
+  const Eigen::Matrix3Xd before = st.x;
+  const std::vector<std::uint8_t> asleep = w.asleep;
+  step(*m, st, scratch, stats);
+  for (Eigen::Index i = 0; i < m->masses; ++i) {
+    if (asleep[uz(i)] == 0 || w.asleep[uz(i)] == 0) continue;
+    REQUIRE(st.x.col(i) == before.col(i));
+    REQUIRE(st.v.col(i).isZero());
+    REQUIRE(st.x(2, i) >= m->noodle_radius_m);
+  }
+  // Without rest nothing rests, and the same pile costs every mass every step.
+  auto off = compile_model(test::small_scene(30, 12));
+  State so = initial_state(*off);
+  Scratch scratch_off(*off, 1);
+  for (int k = 0; k < static_cast<int>(3.0 / m->dt_s); ++k) step(*off, so, scratch_off, stats);
+  CHECK(stats.resting_masses == 0);
+}
+
+TEST_CASE("rest: no noodle near a tool rests, and a stirred pile keeps no pair interpenetrating at frame ends",
+          "[rest]") {
+  auto m = compile_model(with_rest(test::stirred_scene(30, 12)));
+  State st = initial_state(*m);
+  Scratch scratch(*m, 1);
+  auto& w = scratch.impl();
+  Stats stats;
+  const int frame = steps_per_frame(*m);
+  std::int64_t most_resting = 0;
+  for (int k = 1; k <= static_cast<int>(2.0 / m->dt_s); ++k) {
+    step(*m, st, scratch, stats, k % frame == 0 ? StatsDetail::kAll : StatsDetail::kCheap);
+    for (std::int32_t g = 0; g < m->segments; ++g)
+      if (w.near_tool[uz(g)] != 0) REQUIRE(w.asleep[uz(m->seg_mass[uz(g)])] == 0);
+    if (k % frame == 0) REQUIRE(stats.interpenetrations == 0);
+    most_resting = std::max<std::int64_t>(most_resting, stats.resting_masses);
+  }
+  CHECK(most_resting > 0);  // something did rest
+}
+
+TEST_CASE("rest: every thread count gives the same bits, and rest state is part of the state", "[rest]") {
+  auto m = compile_model(with_rest(test::stirred_scene(40, 12)));
+  const int steps = static_cast<int>(1.5 / m->dt_s);
+  std::vector<std::uint64_t> hashes;
+  std::int32_t resting = 0;
+  for (int threads : {1, 2}) {
+    State st = initial_state(*m);
+    Scratch scratch(*m, threads);
+    Stats stats;
+    for (int k = 0; k < steps; ++k) step(*m, st, scratch, stats);
+    hashes.push_back(state_hash(st));
+    resting = stats.resting_masses;
+    // Resuming from a copy of the state (what a checkpoint restores) continues bit for bit.
+    State copy = st;
+    Scratch fresh(*m, threads);
+    Stats a, b;
+    for (int k = 0; k < 20; ++k) {
+      step(*m, st, scratch, a);
+      step(*m, copy, fresh, b);
+    }
+    REQUIRE(state_hash(st) == state_hash(copy));
+  }
+  CHECK(resting > 0);
+  CHECK(hashes[0] == hashes[1]);
+}
+
+}  // namespace np::sim
