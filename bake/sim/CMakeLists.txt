@@ -21,6 +21,7 @@ add_library(np_sim
   pan_motion.cpp
   stats.cpp
   rest.cpp
+  schedule.cpp
   step.cpp
 )
 target_include_directories(np_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -85,7 +85,8 @@ inline std::uint8_t pins(const Model& m, const State& st, const Scratch::Impl& w
 // A resting noodle's side of a contact is held like a pinned one: the moving side takes the
 // whole correction (rest.cpp; both sides resting is no contact).
 inline std::uint8_t resting_pins(const Scratch::Impl& w, Eigen::Index ia, Eigen::Index ib) {
-  return static_cast<std::uint8_t>((w.asleep[uz(ia)] != 0 ? 0x3 : 0) | (w.asleep[uz(ib)] != 0 ? 0xc : 0));
+  const std::vector<std::uint8_t>& asleep = w.schedule.asleep;
+  return static_cast<std::uint8_t>((asleep[uz(ia)] != 0 ? 0x3 : 0) | (asleep[uz(ib)] != 0 ? 0xc : 0));
 }
 
 [[gnu::always_inline]] inline void apply2(Eigen::Matrix3Xd& q, Eigen::Index i, double s, double w0, double w1,
@@ -297,7 +298,7 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
   // the later passes visit them as one run), chunk by chunk (contact_candidates' chunks hold
   // ascending pair ranges), then the offsets interleave the chunks in order: within a group and
   // kind the contacts stay in pair order whatever the thread count.
-  const std::uint8_t* hot = w.hot_mass.data();
+  const std::uint8_t* hot = w.schedule.hot_mass.data();
   auto key = [hot](const Contact& c) {
     return 3 * c.group + ((hot[c.ia] | hot[c.ib]) != 0 ? 2 : c.tracked ? 1 : 0);
   };
@@ -334,7 +335,8 @@ void group_contacts(const Model& m, const State& st, Scratch::Impl& w) {
   check_scatter(w);
 }
 
-void impulse_positions(const Model& m, State& st, Scratch::Impl& w, ContactPasses mode) {
+void impulse_positions(const Model& m, State& st, Scratch::Impl& w) {
+  const ContactPasses mode = w.schedule.passes;
   // Passes: two suffice for a pile at rest or stirred; a landing pile compresses its lower
   // layers by millimetres a substep and needs four over every contact to leave no pair
   // interpenetrating, and a pile with a few fast noodles gets those four on its hot contacts.

@@ -129,13 +129,14 @@ void lanes_substep(const Model& m, State& st, Scratch::Impl& w, const std::int32
 void integrate_xpbd(const Model& m, State& st, Scratch::Impl& w) {
   // The noodles not at rest (all of them without solver.rest), four at a time; resting ones
   // keep their positions, and x_prev and x_pred equal to them (update_rest).
-  const auto awake = static_cast<int>(w.awake_strands.size());
+  const std::vector<std::int32_t>& strands = w.schedule.awake_strands;
+  const auto awake = static_cast<int>(strands.size());
   const int batches = (awake + kBatch - 1) / kBatch;
   w.pool.run(batches, [&](int worker, std::int64_t b, std::int64_t e) {
     double* buf = w.workers[uz(worker)].xpbd_lanes.data()->v;
     for (auto k = b; k < e; ++k) {
       const int first = static_cast<int>(k) * kBatch;
-      lanes_substep(m, st, w, w.awake_strands.data() + first, std::min(kBatch, awake - first), buf);
+      lanes_substep(m, st, w, strands.data() + first, std::min(kBatch, awake - first), buf);
     }
   }, 8);
 }

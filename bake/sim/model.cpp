@@ -112,7 +112,7 @@ double stable_dt_estimate_s(const Model& model) {
   return model.dt_s;
 }
 
-Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
+Scratch::Impl::Impl(const Model& model, int threads) : pool(threads), schedule(model) {
   const auto P = static_cast<Eigen::Index>(model.masses);
   const auto G = uz(model.segments);
   x_prev.resize(3, P);
@@ -139,12 +139,6 @@ Scratch::Impl::Impl(const Model& model, int threads) : pool(threads) {
   active.reserve(kContactsPerSegment * G + 256);
   contact_active.reserve(kContactsPerSegment * G + 256);
   mass_bin.assign(uz(P), 0);
-  hot_mass.assign(uz(P), 0);
-  hot_strands.reserve(uz(model.strands));
-  asleep.assign(uz(P), 0);
-  wake.assign(uz(model.strands), 0);
-  awake_strands.reserve(uz(model.strands));
-  for (std::int32_t s = 0; s < model.strands; ++s) awake_strands.push_back(s);
   aabb.resize(G);
   grow.resize(G);
   sphere.resize(G);

@@ -81,7 +81,7 @@ void contact_candidates(const Model& m, const State& st, Scratch::Impl& w, doubl
   // the pairs within D + q_a + q_b (q: each segment's listed reach, w.cache.ref[g].reach).
   const bool compact = w.cache.compact;
   auto q = [&](std::int32_t g) { return w.cache.ref[uz(g)].reach; };
-  const std::uint8_t* asleep = w.asleep.data();
+  const std::uint8_t* asleep = w.schedule.asleep.data();
   // Bounding spheres at the step's start, grown by the segments' reach.
   segment_spheres(m, st.x, w, [&](std::int64_t g, Eigen::Index) { return w.reach[uz(g)]; });
   for (auto& wb : w.workers) wb.contacts.clear(), wb.pairs.clear();

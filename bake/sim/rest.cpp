@@ -39,7 +39,8 @@ bool pan_moves_this_step(const Model& m, const State& st) {
 }
 
 void set_strand(const Model& m, Scratch::Impl& w, std::int32_t s, std::uint8_t asleep) {
-  std::fill(w.asleep.begin() + m.strand_offsets[uz(s)], w.asleep.begin() + m.strand_offsets[uz(s) + 1], asleep);
+  std::fill(w.schedule.asleep.begin() + m.strand_offsets[uz(s)],
+            w.schedule.asleep.begin() + m.strand_offsets[uz(s) + 1], asleep);
 }
 
 // A resting noodle stands still where it is: no velocity, and the substep's start and
@@ -53,9 +54,9 @@ void hold_strand(const Model& m, State& st, Scratch::Impl& w, std::int32_t s) {
 }
 
 void list_awake(const Model& m, Scratch::Impl& w) {
-  w.awake_strands.clear();
+  w.schedule.awake_strands.clear();
   for (std::int32_t s = 0; s < m.strands; ++s)
-    if (w.asleep[uz(m.strand_offsets[uz(s)])] == 0) w.awake_strands.push_back(s);
+    if (w.schedule.asleep[uz(m.strand_offsets[uz(s)])] == 0) w.schedule.awake_strands.push_back(s);
 }
 
 }  // namespace
@@ -67,8 +68,9 @@ std::uint64_t rest_steps(const Model& m) {
 }
 
 void update_rest(const Model& m, State& st, Scratch::Impl& w) {
-  NP_ASSERT(st.calm.size() == uz(m.strands) && w.asleep.size() == uz(m.masses));
-  w.resting_masses = 0;
+  StepSchedule& plan = w.schedule;
+  NP_ASSERT(st.calm.size() == uz(m.strands) && plan.asleep.size() == uz(m.masses));
+  plan.resting_masses = 0;
   if (!rest_enabled(m)) return;
   const bool wake_all = pan_moves_this_step(m, st);
   const double v2 = m.spec.solver.rest_speed_m_s * m.spec.solver.rest_speed_m_s;
@@ -81,46 +83,55 @@ void update_rest(const Model& m, State& st, Scratch::Impl& w) {
     set_strand(m, w, s, asleep ? 1 : 0);
     if (!asleep) continue;
     hold_strand(m, st, w, s);
-    w.resting_masses += m.strand_offsets[uz(s) + 1] - m.strand_offsets[uz(s)];
+    plan.resting_masses += m.strand_offsets[uz(s) + 1] - m.strand_offsets[uz(s)];
   }
   list_awake(m, w);
 }
 
-void wake_touched(const Model& m, State& st, Scratch::Impl& w) {
-  if (w.resting_masses == 0) return;
-  const double wake = kWakeFactor * m.spec.solver.rest_speed_m_s;
+namespace {
+
+// Marks (schedule.wake) the resting noodle of every pair in [b, e) of the candidate pairs that
+// joins it to a noodle faster than `wake` within D plus their reaches. A mark is a store of 1,
+// whichever worker makes it.
+void mark_touched(const Model& m, const State& st, Scratch::Impl& w, double wake, std::int64_t b, std::int64_t e) {
+  const std::vector<std::uint8_t>& asleep = w.schedule.asleep;
   const double D = m.contact_distance_m;
-  // Every candidate pair of a resting and a fast noodle within D plus their reaches (the pairs
-  // the step's contacts come from) marks the resting one, which wakes before its contacts are
-  // found. A mark is a store of 1, whichever worker makes it.
+  for (auto k = b; k < e; ++k) {
+    const SegmentPair p = w.pairs[uz(k)];
+    const std::int32_t ia = m.seg_mass[uz(p.a)], ib = m.seg_mass[uz(p.b)];
+    if (asleep[uz(ia)] == asleep[uz(ib)]) continue;
+    const bool a_rests = asleep[uz(ia)] != 0;
+    const std::int32_t i = a_rests ? ib : ia;
+    const double v2 = std::max(st.v.col(i).squaredNorm(), st.v.col(i + 1).squaredNorm());
+    if (v2 <= wake * wake) continue;
+    const double reach = w.reach[uz(p.a)] + w.reach[uz(p.b)];
+    const Eigen::Vector3d ca = 0.5 * (st.x.col(ia) + st.x.col(ia + 1));
+    const Eigen::Vector3d cb = 0.5 * (st.x.col(ib) + st.x.col(ib + 1));
+    const double half = 0.5 * ((st.x.col(ia + 1) - st.x.col(ia)).norm() + (st.x.col(ib + 1) - st.x.col(ib)).norm());
+    if ((ca - cb).norm() > D + reach + half) continue;
+    const std::int32_t resting = m.seg_strand[uz(a_rests ? p.a : p.b)];
+    std::atomic_ref<std::uint8_t>(w.schedule.wake[uz(resting)]).store(1, std::memory_order_relaxed);
+  }
+}
+
+}  // namespace
+
+void wake_touched(const Model& m, State& st, Scratch::Impl& w) {
+  StepSchedule& plan = w.schedule;
+  if (plan.resting_masses == 0) return;
+  const double wake = kWakeFactor * m.spec.solver.rest_speed_m_s;
+  // The candidate pairs are where the step's contacts come from: a resting noodle wakes before
+  // its contacts are found.
   w.pool.run(
       static_cast<std::int64_t>(w.pairs.size()),
-      [&](int, std::int64_t b, std::int64_t e) {
-    for (auto k = b; k < e; ++k) {
-      const SegmentPair p = w.pairs[uz(k)];
-      const std::int32_t ia = m.seg_mass[uz(p.a)], ib = m.seg_mass[uz(p.b)];
-      if (w.asleep[uz(ia)] == w.asleep[uz(ib)]) continue;
-      const bool a_rests = w.asleep[uz(ia)] != 0;
-      const std::int32_t i = a_rests ? ib : ia;
-      const double v2 = std::max(st.v.col(i).squaredNorm(), st.v.col(i + 1).squaredNorm());
-      if (v2 <= wake * wake) continue;
-      const double reach = w.reach[uz(p.a)] + w.reach[uz(p.b)];
-      const Eigen::Vector3d ca = 0.5 * (st.x.col(ia) + st.x.col(ia + 1));
-      const Eigen::Vector3d cb = 0.5 * (st.x.col(ib) + st.x.col(ib + 1));
-      const double half = 0.5 * ((st.x.col(ia + 1) - st.x.col(ia)).norm() + (st.x.col(ib + 1) - st.x.col(ib)).norm());
-      if ((ca - cb).norm() > D + reach + half) continue;
-      std::atomic_ref<std::uint8_t>(w.wake[uz(m.seg_strand[uz(a_rests ? p.a : p.b)])])
-          .store(1, std::memory_order_relaxed);
-    }
-      },
-      4096);
+      [&](int, std::int64_t b, std::int64_t e) { mark_touched(m, st, w, wake, b, e); }, 4096);
   bool woke = false;
   for (std::int32_t s = 0; s < m.strands; ++s) {
-    if (w.wake[uz(s)] == 0) continue;
-    w.wake[uz(s)] = 0;
+    if (plan.wake[uz(s)] == 0) continue;
+    plan.wake[uz(s)] = 0;
     st.calm[uz(s)] = 0;
     set_strand(m, w, s, 0);
-    w.resting_masses -= m.strand_offsets[uz(s) + 1] - m.strand_offsets[uz(s)];
+    plan.resting_masses -= m.strand_offsets[uz(s) + 1] - m.strand_offsets[uz(s)];
     woke = true;
   }
   if (woke) list_awake(m, w);
@@ -128,10 +139,10 @@ void wake_touched(const Model& m, State& st, Scratch::Impl& w) {
 
 void hold_resting(const Model& m, State& st, Scratch::Impl& w) {
   // XPBD integrates only the awake noodles; the force integrators move every mass.
-  if (w.resting_masses == 0 || m.spec.solver.integrator == Integrator::kXpbd) return;
+  if (w.schedule.resting_masses == 0 || m.spec.solver.integrator == Integrator::kXpbd) return;
   for (std::int32_t s = 0; s < m.strands; ++s) {
     const auto i0 = m.strand_offsets[uz(s)];
-    if (w.asleep[uz(i0)] == 0) continue;
+    if (w.schedule.asleep[uz(i0)] == 0) continue;
     for (auto i = i0; i < m.strand_offsets[uz(s) + 1]; ++i) st.x.col(i) = w.x_prev.col(i);
     hold_strand(m, st, w, s);
   }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bake/sim/model.hpp"
+#include "bake/sim/schedule.hpp"
 #include "bake/sim/thread_pool.hpp"
 
 namespace np::sim {
@@ -228,23 +229,13 @@ struct Scratch::Impl {
   std::vector<SegmentPair> pairs;      ///< candidate pairs, sorted
   std::vector<ChunkOut> chunks;        ///< [chunks of pairs] contact_candidates' outputs
   PairCache cache;                     ///< impulse model: the pairs kept between queries
+  StepSchedule schedule;               ///< what this step does where (schedule.cpp)
   std::vector<double> reach;           ///< [G] m, contact reach of each segment (impulse model)
   std::vector<Contact> contacts;       ///< the noodle contacts being solved, by group, each
                                        ///< group in pair order
   std::array<std::int64_t, kContactGroups + 1> contact_group{};  ///< first contact of each group
   std::array<std::int64_t, kContactGroups> contact_tracked{};    ///< first tracked contact of each (after its plain ones)
   std::array<std::int64_t, kContactGroups> contact_hot{};        ///< first hot contact of each (they come last)
-  /// [P] 1: the mass's noodle has a mass moving more than D a step while the pile is not
-  /// falling (step.cpp); contacts touching such a noodle are "hot" (impulse_positions).
-  std::vector<std::uint8_t> hot_mass;
-  std::vector<std::int32_t> hot_strands;  ///< noodles with a mass faster than D a step (step.cpp);
-                                          ///< hot_mass marks theirs, or none
-  /// [P] 1: the mass's noodle rests this step (rest.cpp): held still, no contact with another
-  /// resting noodle, the fixed side of its contacts with moving ones.
-  std::vector<std::uint8_t> asleep;
-  std::int64_t resting_masses = 0;          ///< masses asleep marks
-  std::vector<std::uint8_t> wake;           ///< [S] 1: a resting noodle a fast one touches (rest.cpp)
-  std::vector<std::int32_t> awake_strands;  ///< the noodles not at rest, ascending (XPBD integrates these)
   std::vector<ActiveContact> active;   ///< per group, from its first contact's index: the
                                        ///< contacts the position passes of this substep acted
                                        ///< on, in the order they became active

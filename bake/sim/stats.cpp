@@ -39,7 +39,7 @@ std::int32_t count_interpenetrations_exact(const Model& m, const State& st, Scra
 
 void compute_stats(const Model& m, const State& st, Scratch::Impl& w, Stats& stats, bool interpenetrations) {
   stats.contacts = w.last_contacts;
-  stats.resting_masses = static_cast<std::int32_t>(w.resting_masses);
+  stats.resting_masses = static_cast<std::int32_t>(w.schedule.resting_masses);
   bool finite = true;
   double ke = 0.0;
   for (Eigen::Index i = 0; i < st.x.cols(); ++i) {

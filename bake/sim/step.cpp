@@ -38,35 +38,6 @@ class PhaseClock {
   double last_;
 };
 
-// Clears the last step's hot marks (w.hot_mass), lists in w.hot_strands every noodle with a
-// mass faster than `speed`, and returns how many masses are.
-std::int64_t find_fast(const Model& m, const State& st, Scratch::Impl& w, double speed) {
-  for (const std::int32_t s : w.hot_strands)
-    std::fill(w.hot_mass.begin() + m.strand_offsets[uz(s)], w.hot_mass.begin() + m.strand_offsets[uz(s) + 1], 0);
-  w.hot_strands.clear();
-  std::int64_t n = 0;
-  for (std::int32_t s = 0; s < m.strands; ++s) {
-    std::int64_t in_strand = 0;
-    for (auto i = m.strand_offsets[uz(s)]; i < m.strand_offsets[uz(s) + 1]; ++i)
-      in_strand += st.v.col(i).squaredNorm() > speed * speed ? 1 : 0;
-    if (in_strand > 0) w.hot_strands.push_back(s);
-    n += in_strand;
-  }
-  return n;
-}
-
-// Marks in w.hot_mass the masses of the noodles w.hot_strands lists.
-void mark_hot(const Model& m, Scratch::Impl& w) {
-  for (const std::int32_t s : w.hot_strands)
-    std::fill(w.hot_mass.begin() + m.strand_offsets[uz(s)], w.hot_mass.begin() + m.strand_offsets[uz(s) + 1], 1);
-}
-
-// The impulse model treats the pile as falling when more than one mass in this many moves more
-// than D in a step; a few fast masses (a noodle flicked by a chopstick) only make their own
-// noodles' contacts "hot" (four position passes), which interpenetrates less and costs less than
-// treating the whole pile as falling.
-constexpr std::int64_t kFallingShare = 32;
-
 enum { kBroad, kIntegrate, kTools, kNarrow, kSolve, kPan, kStats };
 
 }  // namespace
@@ -80,19 +51,9 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
   PhaseClock clock(w);
   w.last_contacts = 0;  // the most contacts any substep resolved
   tool_candidates(m, st, w);  // segments a tool can reach this step
-  update_rest(m, st, w);      // which noodles rest this step
+  plan_step(m, st, w);        // the pass policy, the hot noodles, the resting ones
   clock.mark(kTools);
-  // While the pile falls (for the thesis model: while anything moves more than D in a step),
-  // contacts or candidate pairs are found every substep (see each branch).
-  const double fast = m.contact_distance_m / m.dt_s;
-  const std::int64_t fast_masses = find_fast(m, st, w, fast);
-  const bool every_substep = m.substeps > 1 && (thesis ? fast_masses > 0 : fast_masses * kFallingShare > m.masses);
-  // The impulse model's position passes: while the pile falls, over every contact; with a few
-  // fast noodles, over their contacts ("hot", w.hot_mass) and the active ones.
-  const ContactPasses passes = fast_masses == 0 ? ContactPasses::kActive
-                               : every_substep  ? ContactPasses::kEvery
-                                                : ContactPasses::kHot;
-  if (!thesis && passes == ContactPasses::kHot) mark_hot(m, w);
+  const bool every_substep = w.schedule.every_substep;
 
   if (thesis) {
     // The thesis's tests [3.4]/[3.5] compare distances at each substep's start and end, so its
@@ -152,7 +113,7 @@ void step(const Model& m, State& st, Scratch& scratch, Stats& stats, StatsDetail
       advance_tools(m, st, w, t_end);
       tool_narrow_phase(m, st, w);     // tools move by script: their contacts every substep
       clock.mark(kTools);
-      impulse_positions(m, st, w, passes);  // non-penetration along the normal
+      impulse_positions(m, st, w);  // non-penetration along the normal
       clock.mark(kSolve);
       pan_contact(m, st, w);
       clock.mark(kPan);

@@ -152,38 +152,33 @@ void tool_narrow_phase(const Model& model, const State& state, Scratch::Impl& w)
 /// Impulse model: w.contacts from the workers' contact lists, ordered by solve group (slabs of
 /// the pan along x, then slab boundaries; each group in pair order), w.contact_group; within a
 /// group the plain contacts, then the tracked ones, then the hot ones (touching a noodle that
-/// w.hot_mass marks).
+/// the schedule's hot_mass marks).
 void group_contacts(const Model& model, const State& state, Scratch::Impl& w);
-/// Which noodle contacts the later position passes visit, and how many passes a substep makes.
-enum class ContactPasses {
-  kActive,  ///< nothing moves more than D a step: two passes, the second over the contacts
-            ///< the first acted on
-  kHot,     ///< a few noodles do (w.hot_mass): four passes, the later ones over the active
-            ///< contacts and every hot contact
-  kEvery,   ///< the pile falls: four passes, the later ones over every contact
-};
 /// Impulse model, position part: pushes every contact to distance D along its normal with
 /// barycentric weights (Gauss-Seidel): tool contacts, the noodle contacts group by group (each
-/// group in pair order), then the later passes of `passes` over the tool contacts and the
-/// noodle contacts it names; then up to four more over the tool contacts and the active noodle
+/// group in pair order), then the later passes of the schedule's `passes` over the tool
+/// contacts and the noodle contacts it names; then up to four more over the tool contacts and the active noodle
 /// contacts while one is deeper than D/4. Tracked contacts (Contact::tracked) follow their
 /// segments' current closest points: found at the substep's start, or at every visit for the
 /// hot ones and, with kEvery, all.
-void impulse_positions(const Model& model, State& state, Scratch::Impl& w, ContactPasses passes);
+void impulse_positions(const Model& model, State& state, Scratch::Impl& w);
 /// Impulse model, velocity part: restitution e along the normal and Coulomb friction.
 void impulse_velocities(const Model& model, State& state, Scratch::Impl& w);
 /// Thesis model: approach [3.4] and distance [3.5] tests, averaged-segment exchange [3.6]-[3.8],
 /// positions recomputed from the new velocities.
 void thesis_response(const Model& model, State& state, Scratch::Impl& w);
 
-// ---- rest (rest.cpp) ----
+// ---- the step's schedule (schedule.cpp, rest.cpp) ----
+/// At the step's start, after tool_candidates: fills w.schedule (the contact pass policy, the
+/// hot noodles, and with solver.rest which noodles rest).
+void plan_step(const Model& model, State& state, Scratch::Impl& w);
 /// solver.rest applies: the impulse contact model with rest on.
 bool rest_enabled(const Model& model);
 /// Steps a noodle must stay slower than solver.rest_speed_m_s before it rests.
 std::uint64_t rest_steps(const Model& model);
-/// At the step's start, after tool_candidates: counts each noodle's slow steps (state.calm) and
-/// marks the resting ones' masses (w.asleep, w.resting_masses). A noodle near a tool, or any
-/// noodle while the pan moves, is awake.
+/// plan_step's rest part: counts each noodle's slow steps (state.calm) and marks the resting
+/// ones' masses (schedule.asleep, resting_masses). A noodle near a tool, or any noodle while
+/// the pan moves, is awake.
 void update_rest(const Model& model, State& state, Scratch::Impl& w);
 /// After the candidate pairs are found, before their contacts: wakes every resting noodle a
 /// candidate pair joins to a noodle faster than twice the rest speed.

@@ -206,7 +206,7 @@ TEST_CASE("impulse model: a noodle flicked onto a resting stack gets a landing's
   step(*m, st, scratch, stats);
   double closest = closest_layers();  // the impact: the closest of the run falls in this step
   // The first step: the thrown noodle alone is hot, and its contacts are the groups' last.
-  REQUIRE(w.hot_strands == std::vector<std::int32_t>{thrown});
+  REQUIRE(w.schedule.hot_strands == std::vector<std::int32_t>{thrown});
   int hot_contacts = 0;
   for (int g = 0; g < kContactGroups; ++g)
     for (auto k = w.contact_group[uz(g)]; k < w.contact_group[uz(g) + 1]; ++k) {
@@ -221,6 +221,6 @@ TEST_CASE("impulse model: a noodle flicked onto a resting stack gets a landing's
     closest = std::min(closest, closest_layers());
   }
   CHECK(closest > 0.55);
-  CHECK(w.hot_strands.empty());  // at rest again
+  CHECK(w.schedule.hot_strands.empty());  // at rest again
   CHECK(stats.finite);
 }

@@ -30,10 +30,10 @@ TEST_CASE("rest: a pile that lands without tools comes to rest and its resting n
   INFO("resting " << stats.resting_masses << " of " << m->masses);
   CHECK(stats.resting_masses > m->masses / 2);
   const Eigen::Matrix3Xd before = st.x;
-  const std::vector<std::uint8_t> asleep = w.asleep;
+  const std::vector<std::uint8_t> asleep = w.schedule.asleep;
   step(*m, st, scratch, stats);
   for (Eigen::Index i = 0; i < m->masses; ++i) {
-    if (asleep[uz(i)] == 0 || w.asleep[uz(i)] == 0) continue;
+    if (asleep[uz(i)] == 0 || w.schedule.asleep[uz(i)] == 0) continue;
     REQUIRE(st.x.col(i) == before.col(i));
     REQUIRE(st.v.col(i).isZero());
     REQUIRE(st.x(2, i) >= m->noodle_radius_m);
@@ -58,7 +58,7 @@ TEST_CASE("rest: no noodle near a tool rests, and a stirred pile keeps no pair i
   for (int k = 1; k <= static_cast<int>(2.0 / m->dt_s); ++k) {
     step(*m, st, scratch, stats, k % frame == 0 ? StatsDetail::kAll : StatsDetail::kCheap);
     for (std::int32_t g = 0; g < m->segments; ++g)
-      if (w.near_tool[uz(g)] != 0) REQUIRE(w.asleep[uz(m->seg_mass[uz(g)])] == 0);
+      if (w.near_tool[uz(g)] != 0) REQUIRE(w.schedule.asleep[uz(m->seg_mass[uz(g)])] == 0);
     if (k % frame == 0) REQUIRE(stats.interpenetrations == 0);
     most_resting = std::max<std::int64_t>(most_resting, stats.resting_masses);
   }
