@@ -1,5 +1,6 @@
 // ClipWriter: streams clip.h5 frame by frame, with checkpoints and resume (docs/clip-format.md).
 #include <cstdio>
+#include <optional>
 #include <utility>
 
 #include "atlas/diagnostics.hpp"
@@ -40,43 +41,47 @@ h5::Id create_frames_dataset(hid_t loc, const char* name, hid_t file_type, std::
   return h5::dataset(H5Dcreate2(loc, name, file_type, sp.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT));
 }
 
+/// Row `frame` of a dataset of extent `d`: the file space selecting it, the memory space of one
+/// row, and the row's element count.
+struct RowSelection {
+  h5::Id file_space, mem_space;
+  hsize_t elements = 0;
+};
+
+std::optional<RowSelection> select_row(hid_t ds, const std::vector<hsize_t>& d, std::int64_t frame) {
+  RowSelection r;
+  r.file_space = h5::space(H5Dget_space(ds));
+  std::vector<hsize_t> start(d.size(), 0);
+  std::vector<hsize_t> count = d;
+  start[0] = static_cast<hsize_t>(frame);
+  count[0] = 1;
+  if (H5Sselect_hyperslab(r.file_space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr) < 0) {
+    return std::nullopt;
+  }
+  r.mem_space = h5::space(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
+  r.elements = 1;
+  for (hsize_t c : count) r.elements *= c;
+  return r;
+}
+
 /// Grows `ds` to `frame + 1` rows and writes row `frame` from `data`.
 bool write_row(hid_t ds, hid_t mem_type, std::int64_t frame, const void* data) {
   std::vector<hsize_t> d = h5::dims(ds);
   if (d.empty()) return false;
   d[0] = static_cast<hsize_t>(frame + 1);
   if (H5Dset_extent(ds, d.data()) < 0) return false;
-  h5::Id file_space = h5::space(H5Dget_space(ds));
-  std::vector<hsize_t> start(d.size(), 0);
-  std::vector<hsize_t> count = d;
-  start[0] = static_cast<hsize_t>(frame);
-  count[0] = 1;
-  if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr) < 0) {
-    return false;
-  }
-  h5::Id mem_space = h5::space(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
-  hsize_t n = 1;
-  for (hsize_t c : count) n *= c;
-  if (n == 0) return true;
-  return H5Dwrite(ds, mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT, data) >= 0;
+  const std::optional<RowSelection> r = select_row(ds, d, frame);
+  return r &&
+         (r->elements == 0 || H5Dwrite(ds, mem_type, r->mem_space.get(), r->file_space.get(), H5P_DEFAULT, data) >= 0);
 }
 
 /// Reads row `frame` of `ds` into `data`.
 bool read_row(hid_t ds, hid_t mem_type, std::int64_t frame, void* data) {
   const std::vector<hsize_t> d = h5::dims(ds);
   if (d.empty() || static_cast<hsize_t>(frame) >= d[0]) return false;
-  h5::Id file_space = h5::space(H5Dget_space(ds));
-  std::vector<hsize_t> start(d.size(), 0);
-  std::vector<hsize_t> count = d;
-  start[0] = static_cast<hsize_t>(frame);
-  count[0] = 1;
-  if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr) < 0) {
-    return false;
-  }
-  h5::Id mem_space = h5::space(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
-  hsize_t n = 1;
-  for (hsize_t c : count) n *= c;
-  return n == 0 || H5Dread(ds, mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT, data) >= 0;
+  const std::optional<RowSelection> r = select_row(ds, d, frame);
+  return r &&
+         (r->elements == 0 || H5Dread(ds, mem_type, r->mem_space.get(), r->file_space.get(), H5P_DEFAULT, data) >= 0);
 }
 
 bool write_1d(hid_t loc, const char* name, hid_t file_type, hid_t mem_type, const void* data, hsize_t n) {
