@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "bake/sim/segment_distance.hpp"
 #include "bake/sim/step_phases.hpp"
 #include "tests/bake/sim/scenes.hpp"
 
@@ -44,6 +45,42 @@ TEST_CASE("rest: a pile that lands without tools comes to rest and its resting n
   Scratch scratch_off(*off, 1);
   for (int k = 0; k < static_cast<int>(3.0 / m->dt_s); ++k) step(*off, so, scratch_off, stats);
   CHECK(stats.resting_masses == 0);
+}
+
+TEST_CASE("rest: a fast noodle wakes the resting noodles it touches", "[rest]") {
+  auto m = compile_model(with_rest(test::small_scene(30, 12)));
+  State st = initial_state(*m);
+  Scratch scratch(*m, 1);
+  auto& w = scratch.impl();
+  Stats stats;
+  for (int k = 0; k < static_cast<int>(3.0 / m->dt_s); ++k) step(*m, st, scratch, stats);
+  REQUIRE(stats.resting_masses > 0);
+  const std::vector<std::uint8_t> was_asleep = w.schedule.asleep;
+  // Flick one resting noodle upwards, faster than twice the rest speed.
+  std::int32_t flicked = -1;
+  for (std::int32_t s = 0; s < m->strands && flicked < 0; ++s)
+    if (was_asleep[uz(m->strand_offsets[uz(s)])] != 0) flicked = s;
+  REQUIRE(flicked >= 0);
+  for (auto i = m->strand_offsets[uz(flicked)]; i < m->strand_offsets[uz(flicked) + 1]; ++i)
+    st.v.col(i) = Eigen::Vector3d(0.0, 0.0, 0.1);
+  step(*m, st, scratch, stats);
+  // Every resting noodle within D of it (a candidate pair at contact distance) woke this step.
+  int touched = 0;
+  for (const SegmentPair p : w.pairs) {
+    const bool a = m->seg_strand[uz(p.a)] == flicked, b = m->seg_strand[uz(p.b)] == flicked;
+    if (a == b) continue;
+    const std::int32_t other = a ? p.b : p.a;
+    const auto io = m->seg_mass[uz(other)];
+    if (was_asleep[uz(io)] == 0) continue;
+    const auto ia = m->seg_mass[uz(a ? p.a : p.b)];
+    const SegmentClosest c = closest_points(st.x.col(ia), st.x.col(ia + 1), st.x.col(io), st.x.col(io + 1));
+    if (c.distance > m->contact_distance_m) continue;
+    ++touched;
+    CHECK(w.schedule.asleep[uz(io)] == 0);
+    CHECK(st.calm[uz(m->seg_strand[uz(other)])] <= 1);
+  }
+  CHECK(touched > 0);
+  CHECK(w.schedule.asleep[uz(m->strand_offsets[uz(flicked)])] == 0);
 }
 
 TEST_CASE("rest: no noodle near a tool rests, and a stirred pile keeps no pair interpenetrating at frame ends",
