@@ -100,8 +100,9 @@ PartialClip read_partial_clip(const std::filesystem::path& path);
 /// Every failure throws `np::UserError`: exit 3 for I/O, exit 2 for a file that cannot be resumed.
 class ClipWriter {
  public:
-  /// Creates `path` (replacing any file there) with `header`'s attributes and topology and no
-  /// frames. The root attribute `complete` stays 0 until `finalize`.
+  /// Creates `path` (replacing any file there, and removing a `<path>.resume` copy an
+  /// interrupted resume left) with `header`'s attributes and topology and no frames. The root
+  /// attribute `complete` stays 0 until `finalize`.
   static ClipWriter create(const std::filesystem::path& path, const ClipHeader& header);
   /// Continues an unfinished clip for `--resume` from its last checkpoint. The frames up to that
   /// checkpoint are written again, into a new file that then replaces `path`, with a checkpoint

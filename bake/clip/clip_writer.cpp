@@ -257,6 +257,9 @@ ClipWriter ClipWriter::create(const std::filesystem::path& path, const ClipHeade
   auto impl = std::make_unique<Impl>();
   impl->path = path;
   impl->header = header;
+  // A resume killed before its copy replaced the partial leaves the copy; a new bake owns both.
+  std::error_code ec;
+  std::filesystem::remove(std::filesystem::path(path.string() + ".resume"), ec);
   impl->file = h5::file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
   if (!impl->file) fail_write(path, "", "cannot create the HDF5 file");
   impl->create_layout();

@@ -190,6 +190,31 @@ TEST_CASE("a clip stopped after any frame and resumed is the same bytes as one w
   }
 }
 
+TEST_CASE("a resume killed before its copy replaced the partial leaves a copy the next bake removes") {
+  np::test::TempDir dir("clip");
+  const Clip c = make_clip(6, true);
+  const auto path = dir / "k.h5";
+  {
+    auto w = np::clip::ClipWriter::create(path, header_of(c));
+    bake_frames(w, c, 0, 4);
+    w.close();
+  }
+  {
+    // Resumed and replayed, then gone before its next checkpoint (the destructor stands in for
+    // a kill: the copy's HDF5 file is never renamed).
+    auto w = np::clip::ClipWriter::resume(path, [](std::int64_t n) { return n == 1 || n % 3 == 0; });
+    REQUIRE(std::filesystem::exists(path.string() + ".resume"));
+    w.append(frame_of(c, 3));
+  }
+  // close() dropped the copy: the partial is the one a crash would have left.
+  CHECK_FALSE(std::filesystem::exists(path.string() + ".resume"));
+  CHECK(np::clip::read_partial_clip(path).checkpoint.frame_count == 3);
+  // A stale copy from a real kill is removed by the next fresh bake of the partial.
+  std::ofstream(path.string() + ".resume") << "left by a killed resume";
+  auto w = np::clip::ClipWriter::create(path, header_of(c));
+  CHECK_FALSE(std::filesystem::exists(path.string() + ".resume"));
+}
+
 TEST_CASE("read_partial_clip reads an unfinished clip's header and checkpoint and changes nothing") {
   np::test::TempDir dir("clip");
   const Clip c = make_clip(4);
