@@ -6,6 +6,7 @@
 #include <iostream>
 #include <numbers>
 #include <sstream>
+#include <string_view>
 #include <thread>
 
 #include <Eigen/Geometry>
@@ -86,10 +87,13 @@ clip::Checkpoint to_checkpoint(const sim::State& s, std::int64_t frames) {
 }
 
 /// Restores `s` (already shaped by initial_state) from `cp`; every field must be there with the
-/// same size, else the partial clip does not belong to this model.
+/// same size, else the partial clip does not belong to this model. The one exception is `calm`
+/// (solver.rest's counts), which partial clips of earlier bakes lack: it stays all 0, as it is
+/// in every bake without rest.
 void from_checkpoint(const clip::Checkpoint& cp, sim::State& s, const std::string& partial) {
   sim::for_each_field(s, [&](const char* name, auto values) {
     const clip::CheckpointField* f = cp.find(name);
+    if (f == nullptr && std::string_view(name) == "calm") return;
     using T = typename decltype(values)::element_type;
     const std::size_t have = f == nullptr ? 0 : (std::is_same_v<T, double> ? f->f64.size() : f->u64.size());
     if (f == nullptr || have != values.size()) {

@@ -309,6 +309,27 @@ TEST_CASE("bake simulate: stopped after frame 1, 2, 6 or 11, --resume writes the
   }
 }
 
+TEST_CASE("bake simulate: a partial clip of an earlier bake, without /checkpoint/calm, resumes") {
+  np::test::TempDir dir("e2e-sim");
+  const auto scene = dir.write("s.yaml", tiny_scene());
+  REQUIRE(run_command({bake(), "simulate", scene.string(), "-o", (dir / "full.h5").string(), "-q"}).exit_code == 0);
+  const auto out = (dir / "c.h5").string();
+  auto r =
+      run_command({bake(), "simulate", scene.string(), "-o", out, "-q"}, 60.0, {"NP_TEST_INTERRUPT_AFTER_FRAMES=11"});
+  REQUIRE(r.exit_code == 130);
+  {
+    // Earlier bakes had no solver.rest and wrote no calm field.
+    const hid_t f = H5Fopen((dir / ".c.h5.partial").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    REQUIRE(f >= 0);
+    REQUIRE(H5Ldelete(f, "/checkpoint/calm", H5P_DEFAULT) >= 0);
+    H5Fclose(f);
+  }
+  r = run_command({bake(), "simulate", scene.string(), "-o", out, "-q", "--resume"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  require_same_datasets(dir / "full.h5", out);
+}
+
 TEST_CASE("bake simulate: a bake killed without warning resumes from its last periodic checkpoint") {
   np::test::TempDir dir("e2e-sim");
   const auto scene = dir.write("s.yaml", tiny_scene());
