@@ -59,13 +59,15 @@ void list_awake(const Model& m, Scratch::Impl& w) {
     if (w.schedule.asleep[uz(m.strand_offsets[uz(s)])] == 0) w.schedule.awake_strands.push_back(s);
 }
 
-}  // namespace
-
+// solver.rest applies: the impulse contact model with rest on.
 bool rest_enabled(const Model& m) { return m.spec.solver.rest && m.spec.contact.model == ContactModel::kImpulse; }
 
+// Steps a noodle must stay slower than solver.rest_speed_m_s before it rests.
 std::uint64_t rest_steps(const Model& m) {
   return static_cast<std::uint64_t>(std::max(1.0, std::ceil(m.spec.solver.rest_after_s / m.dt_s)));
 }
+
+}  // namespace
 
 void update_rest(const Model& m, State& st, Scratch::Impl& w) {
   StepSchedule& plan = w.schedule;

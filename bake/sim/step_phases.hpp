@@ -172,10 +172,6 @@ void thesis_response(const Model& model, State& state, Scratch::Impl& w);
 /// At the step's start, after tool_candidates: fills w.schedule (the contact pass policy, the
 /// hot noodles, and with solver.rest which noodles rest).
 void plan_step(const Model& model, State& state, Scratch::Impl& w);
-/// solver.rest applies: the impulse contact model with rest on.
-bool rest_enabled(const Model& model);
-/// Steps a noodle must stay slower than solver.rest_speed_m_s before it rests.
-std::uint64_t rest_steps(const Model& model);
 /// plan_step's rest part: counts each noodle's slow steps (state.calm) and marks the resting
 /// ones' masses (schedule.asleep, resting_masses). A noodle near a tool, or any noodle while
 /// the pan moves, is awake.

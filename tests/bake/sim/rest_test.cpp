@@ -16,18 +16,29 @@ ModelSpec with_rest(ModelSpec s) {
   return s;
 }
 
+// A pile of 30 noodles with rest on, landed without tools and stepped for 3 s.
+struct LandedPile {
+  std::shared_ptr<const Model> m = compile_model(with_rest(test::small_scene(30, 12)));
+  State st = initial_state(*m);
+  Scratch scratch{*m, 1};
+  Scratch::Impl& w = scratch.impl();
+  Stats stats;
+  int most_interpenetrations = 0;
+
+  LandedPile() {
+    for (int k = 0; k < static_cast<int>(3.0 / m->dt_s); ++k) {
+      step(*m, st, scratch, stats);
+      most_interpenetrations = std::max(most_interpenetrations, static_cast<int>(stats.interpenetrations));
+    }
+  }
+};
+
 }  // namespace
 
 TEST_CASE("rest: a pile that lands without tools comes to rest and its resting noodles stand still", "[rest]") {
-  auto m = compile_model(with_rest(test::small_scene(30, 12)));
-  State st = initial_state(*m);
-  Scratch scratch(*m, 1);
-  auto& w = scratch.impl();
-  Stats stats;
-  for (int k = 0; k < static_cast<int>(3.0 / m->dt_s); ++k) {
-    step(*m, st, scratch, stats);
-    REQUIRE(stats.interpenetrations == 0);
-  }
+  LandedPile pile;
+  auto& [m, st, scratch, w, stats, most] = pile;
+  REQUIRE(most == 0);
   INFO("resting " << stats.resting_masses << " of " << m->masses);
   CHECK(stats.resting_masses > m->masses / 2);
   const Eigen::Matrix3Xd before = st.x;
@@ -39,7 +50,7 @@ TEST_CASE("rest: a pile that lands without tools comes to rest and its resting n
     REQUIRE(st.v.col(i).isZero());
     REQUIRE(st.x(2, i) >= m->noodle_radius_m);
   }
-  // Without rest nothing rests, and the same pile costs every mass every step.
+  // Without rest nothing rests.
   auto off = compile_model(test::small_scene(30, 12));
   State so = initial_state(*off);
   Scratch scratch_off(*off, 1);
@@ -48,12 +59,8 @@ TEST_CASE("rest: a pile that lands without tools comes to rest and its resting n
 }
 
 TEST_CASE("rest: a fast noodle wakes the resting noodles it touches", "[rest]") {
-  auto m = compile_model(with_rest(test::small_scene(30, 12)));
-  State st = initial_state(*m);
-  Scratch scratch(*m, 1);
-  auto& w = scratch.impl();
-  Stats stats;
-  for (int k = 0; k < static_cast<int>(3.0 / m->dt_s); ++k) step(*m, st, scratch, stats);
+  LandedPile pile;
+  auto& [m, st, scratch, w, stats, most] = pile;
   REQUIRE(stats.resting_masses > 0);
   const std::vector<std::uint8_t> was_asleep = w.schedule.asleep;
   // Flick one resting noodle upwards, faster than twice the rest speed.
